@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.25)
+project(shatter VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SHATTER_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SHATTER_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+
+add_compile_options(-Wall -Wextra -Werror -Wno-maybe-uninitialized)
+if(SHATTER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+file(GLOB_RECURSE SHATTER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER SHATTER_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+add_library(shatter_lib STATIC ${SHATTER_SOURCES})
+target_include_directories(shatter_lib PUBLIC src)
+target_compile_definitions(shatter_lib PUBLIC
+  SHATTER_VERSION="${PROJECT_VERSION}"
+  SHATTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(shatter_lib PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+
+add_executable(shatter src/app/main.cpp)
+target_link_libraries(shatter PRIVATE shatter_lib CLI11::CLI11)
+
+enable_testing()
+file(GLOB SHATTER_TEST_SOURCES CONFIGURE_DEPENDS tests/unit/*.cpp tests/verification/*.cpp tests/validation/*.cpp)
+add_executable(shatter_tests ${SHATTER_TEST_SOURCES})
+target_link_libraries(shatter_tests PRIVATE shatter_lib GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(shatter_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# Command-line tests: bad decks, resume after SIGKILL, the demo's checks.
+file(GLOB SHATTER_BAD_DECKS CONFIGURE_DEPENDS tests/decks/bad/*.yaml)
+foreach(deck ${SHATTER_BAD_DECKS})
+  get_filename_component(name ${deck} NAME_WE)
+  add_test(NAME cli.bad_deck.${name}
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/bad_deck.sh $<TARGET_FILE:shatter> ${deck})
+endforeach()
+file(GLOB SHATTER_CLI_TESTS CONFIGURE_DEPENDS tests/cli/test_*.sh)
+foreach(script ${SHATTER_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:shatter> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 900)
+endforeach()
+
+if(SHATTER_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB SHATTER_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+  foreach(src ${SHATTER_BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE shatter_lib benchmark::benchmark)
+  endforeach()
+endif()

@@ -1,0 +1,208 @@
+#!/usr/bin/env python3
+"""Plot a Shatter run folder's CSV output as PNG files in RUN_DIR/plots/.
+
+Usage: python3 scripts/plot_run.py RUN_DIR
+
+Reads RUN_DIR/gauges/*.csv, RUN_DIR/energy.csv and RUN_DIR/summary.json
+(each optional) and writes RUN_DIR/plots/NAME.png and RUN_DIR/plots/energy.png.
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+DPI = 130
+FIGSIZE = (7.0, 4.5)
+
+# Column-name unit suffix -> (display unit, scale factor), longest suffixes first.
+UNITS = [
+    ("m_per_s", "m/s", 1.0), ("J_per_m", "J/m", 1.0), ("kg_per_m3", "kg/m³", 1.0),
+    ("per_s", "1/s", 1.0), ("GPa", "MPa", 1e3), ("MPa", "MPa", 1.0),
+    ("Pa", "MPa", 1e-6), ("J", "J", 1.0), ("K", "K", 1.0), ("kg", "kg", 1.0),
+    ("mm", "mm", 1.0), ("m", "m", 1.0), ("s", "s", 1.0),
+]
+
+
+def split_column(name):
+    """Return (readable quantity, display unit, scale) for a column name."""
+    for suffix, unit, scale in UNITS:
+        if name.endswith("_" + suffix):
+            return pretty_quantity(name[: -len(suffix) - 1]), unit, scale
+    return pretty_quantity(name), "", 1.0
+
+
+def pretty_quantity(q):
+    """'vy' -> 'v_y' (mathtext subscript), 'plastic_strain' -> 'plastic strain'."""
+    if len(q) == 2 and q[0].isalpha() and q[1] in "xyzr":
+        return "$%s_%s$" % (q[0], q[1])
+    return q.replace("_", " ")
+
+
+def label(name):
+    q, unit, _ = split_column(name)
+    return "%s (%s)" % (q, unit) if unit else q
+
+
+def read_csv(path):
+    """Read a header + float CSV into (names, 2-D array); None if unusable."""
+    try:
+        with open(path, newline="") as f:
+            rows = [r for r in csv.reader(f) if r and any(c.strip() for c in r)]
+    except OSError:
+        return None
+    if len(rows) < 2:
+        return None
+    names = [c.strip() for c in rows[0]]
+    data = []
+    for r in rows[1:]:
+        vals = []
+        for i in range(len(names)):
+            try:
+                vals.append(float(r[i]))
+            except (IndexError, ValueError):
+                vals.append(math.nan)
+        data.append(vals)
+    return names, np.array(data, dtype=float)
+
+
+def load_summary(run_dir):
+    try:
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            s = json.load(f)
+        return s if isinstance(s, dict) else {}
+    except (OSError, ValueError):
+        return {}
+
+
+def title(text, summary):
+    problem = summary.get("problem")
+    return "%s — %s" % (problem, text) if problem else text
+
+
+def annotate_spall(ax, spall):
+    """Mark V_max / V_min on the VISAR plot and print the spall strength."""
+    for v_key, t_key, tag, off, ha in (("v_max_m_per_s", "t_max_s", "$V_{max}$", (-9, -2), "right"),
+                                       ("v_min_m_per_s", "t_min_s", "$V_{min}$", (8, -8), "left")):
+        v, t = spall.get(v_key), spall.get(t_key)
+        if isinstance(v, (int, float)) and isinstance(t, (int, float)):
+            ax.plot([t * 1e6], [v], "o", ms=7, mfc="none", mec="crimson", mew=1.5, zorder=5)
+            ax.annotate("%s = %.1f m/s" % (tag, v), (t * 1e6, v), xytext=off, textcoords="offset points",
+                        ha=ha, va="top", fontsize=9, color="crimson")
+    lines = []
+    sim, exp = spall.get("spall_strength_Pa"), spall.get("experiment_spall_strength_Pa")
+    if isinstance(sim, (int, float)):
+        lines.append("spall strength: %.0f MPa (sim)" % (sim * 1e-6))
+    if isinstance(exp, (int, float)):
+        lines.append("experiment: %.0f MPa" % (exp * 1e-6))
+    if lines:
+        ax.text(0.98, 0.04, "\n".join(lines), transform=ax.transAxes, ha="right", va="bottom",
+                fontsize=9, bbox=dict(boxstyle="round", fc="white", ec="0.7", alpha=0.9))
+
+
+def plot_gauge(path, out_dir, summary):
+    gauge = os.path.splitext(os.path.basename(path))[0]
+    table = read_csv(path)
+    if table is None or table[0][0] != "time_s":
+        return None
+    names, data = table
+    t_us = data[:, 0] * 1e6
+    fig, ax = plt.subplots(figsize=FIGSIZE)
+    units = set()
+    for i, name in enumerate(names[1:], start=1):
+        _, unit, scale = split_column(name)
+        units.add(unit)
+        ax.plot(t_us, data[:, i] * scale, lw=1.6, label=label(name))
+    if gauge == "visar" and isinstance(summary.get("spall"), dict):
+        annotate_spall(ax, summary["spall"])
+    ax.margins(y=0.08)
+    ax.set_xlabel("time (µs)")
+    if len(names) == 2:
+        ax.set_ylabel(label(names[1]))
+    elif len(units) == 1 and "" not in units:
+        unit = units.pop()
+        ax.set_ylabel({"m/s": "velocity (m/s)", "MPa": "stress (MPa)"}.get(unit, unit))
+    ax.set_title(title("gauge: %s" % gauge, summary))
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=9)
+    fig.tight_layout()
+    out = os.path.join(out_dir, gauge + ".png")
+    fig.savefig(out, dpi=DPI)
+    plt.close(fig)
+    return out
+
+
+def plot_energy(path, out_dir, summary):
+    table = read_csv(path)
+    if table is None or table[0][0] != "time_s":
+        return None
+    names, data = table
+    t_us = data[:, 0] * 1e6
+    fig, (ax, ax_err) = plt.subplots(2, 1, figsize=FIGSIZE, sharex=True,
+                                     gridspec_kw=dict(height_ratios=[2.2, 1]))
+    units = set()
+    total = None
+    for i, name in enumerate(names[1:], start=1):
+        q, unit, scale = split_column(name)
+        units.add(unit)
+        ax.plot(t_us, data[:, i] * scale, lw=1.6, label=q)
+        if q == "total":
+            total = data[:, i]
+    ax.set_ylabel("energy (%s)" % units.pop() if len(units) == 1 and "" not in units else "energy")
+    ax.set_title(title("energy", summary))
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=9)
+    finite = total[np.isfinite(total)] if total is not None else np.array([])
+    if finite.size and np.max(np.abs(finite)) > 0:
+        err = (total - finite[0]) / np.max(np.abs(finite))
+        ax_err.plot(t_us, err, color="tab:red", lw=1.4)
+        ax_err.axhline(0.0, color="0.5", lw=0.8)
+        ax_err.ticklabel_format(axis="y", style="sci", scilimits=(-2, 2))
+    else:
+        ax_err.text(0.5, 0.5, "no total energy column", transform=ax_err.transAxes,
+                    ha="center", va="center", color="0.4")
+    ax_err.set_ylabel("rel. error\n$(E-E_0)/E_{max}$", fontsize=9)
+    ax_err.set_xlabel("time (µs)")
+    ax_err.grid(True, alpha=0.3)
+    fig.tight_layout()
+    out = os.path.join(out_dir, "energy.png")
+    fig.savefig(out, dpi=DPI)
+    plt.close(fig)
+    return out
+
+
+def main(argv):
+    if len(argv) != 2:
+        print("usage: plot_run.py RUN_DIR", file=sys.stderr)
+        return 2
+    run_dir = argv[1]
+    if not os.path.isdir(run_dir):
+        print("not a directory: %s" % run_dir, file=sys.stderr)
+        return 2
+    summary = load_summary(run_dir)
+    out_dir = os.path.join(run_dir, "plots")
+    os.makedirs(out_dir, exist_ok=True)
+    written = []
+    gauge_dir = os.path.join(run_dir, "gauges")
+    if os.path.isdir(gauge_dir):
+        for fname in sorted(os.listdir(gauge_dir)):
+            if fname.endswith(".csv"):
+                written.append(plot_gauge(os.path.join(gauge_dir, fname), out_dir, summary))
+    energy = os.path.join(run_dir, "energy.csv")
+    if os.path.isfile(energy):
+        written.append(plot_energy(energy, out_dir, summary))
+    written = [w for w in written if w]
+    for w in written:
+        print(w)
+    if not written:
+        print("no plots written (no usable gauges/*.csv or energy.csv in %s)" % run_dir)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

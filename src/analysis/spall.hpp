@@ -1,0 +1,26 @@
+// Spall strength from a window-interface velocity history (seed 003, eq. 3):
+// sigma_spall = (V_B - V_A)/2 (rho C_L)_target, V_B = V_max (Z_t - Z_w)/Z_t,
+// V_A = V_min (Z_t + Z_w)/Z_t, with Z = rho0 C_L the longitudinal impedances of target and window.
+#pragma once
+#include <optional>
+#include <vector>
+
+namespace shatter {
+
+struct SpallResult {
+  double vMax = 0, tMax = 0;  // peak interface speed and its time
+  double vMin = 0, tMin = 0;  // pull-back minimum after the peak
+  double strength = 0;        // Pa
+  bool pullBack = false;      // a minimum followed by a re-acceleration was found
+};
+
+// Speeds are magnitudes along the impact direction. The pull-back minimum is the lowest speed
+// after the peak before the speed rises again by more than `riseFraction` of the peak.
+SpallResult spallFromInterfaceVelocity(const std::vector<double>& time,
+                                       const std::vector<double>& speed, double zTarget,
+                                       double zWindow, double riseFraction = 0.02);
+
+// Longitudinal impedance rho0 sqrt(M / rho0) for constrained modulus M = K + 4G/3.
+double longitudinalImpedance(double rho0, double K, double G);
+
+}  // namespace shatter

@@ -1,0 +1,66 @@
+// The `shatter` command line: run a deck, check a deck, print the version.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "core/error.hpp"
+#include "io/config.hpp"
+#include "sim/run.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Shatter: impact, penetration, spall and fragmentation simulation"};
+  app.set_version_flag("--version", std::string("shatter ") + SHATTER_VERSION);
+  app.require_subcommand(1);
+
+  std::string deck, outDir, resumeDir;
+  int threads = 0;
+  bool force = false, noPlots = false;
+  auto* run = app.add_subcommand("run", "run a deck");
+  run->add_option("deck", deck, "deck file (YAML)")->required();
+  run->add_option("--out", outDir, "output folder (default runs/<problem>)");
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  run->add_flag("--force", force, "replace an existing output folder");
+  run->add_option("--resume", resumeDir, "continue the run in this folder from its last checkpoint");
+  run->add_flag("--no-plots", noPlots, "skip the PNG plots");
+
+  std::string checkDeck;
+  auto* check = app.add_subcommand("check", "validate a deck without running it");
+  check->add_option("deck", checkDeck, "deck file (YAML)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*check) {
+      const auto cfg = shatter::readDeck(checkDeck);
+      std::cout << checkDeck << ": ok (" << cfg.bodies.size() << " bodies, " << cfg.materials.size()
+                << " materials, " << cfg.dimension << "D)\n";
+      return 0;
+    }
+    const auto cfg = shatter::readDeck(deck);
+    shatter::RunOptions opt;
+    opt.threads = threads;
+    opt.force = force;
+    opt.plots = !noPlots;
+    if (!resumeDir.empty()) {
+      if (!outDir.empty() && outDir != resumeDir) {
+        std::cerr << "error: --resume continues in its own folder; drop --out\n";
+        return 2;
+      }
+      opt.outDir = resumeDir;
+      opt.resume = true;
+    } else {
+      opt.outDir = outDir.empty() ? "runs/" + cfg.problem : outDir;
+    }
+    return shatter::runDeck(cfg, opt);
+  } catch (const shatter::InputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,83 @@
+// The typed, validated form of a deck. Vectors are stored with three components; a run of
+// dimension d uses the first d.
+#pragma once
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/types.hpp"
+#include "material/material.hpp"
+#include "sph/solver.hpp"
+
+namespace shatter {
+
+struct BoxSpec {
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+};
+struct SphereSpec {
+  Vec3 center = Vec3::Zero();
+  double radius = 0;
+};
+struct CylinderSpec {
+  Vec3 base = Vec3::Zero(), axis = Vec3::UnitZ();
+  double radius = 0, length = 0;
+};
+using ShapeSpec = std::variant<BoxSpec, SphereSpec, CylinderSpec>;
+
+struct BodyConfig {
+  std::string name;
+  int material = 0;  // index into Config::materials
+  ShapeSpec shape;
+  double resolution = 0;  // particle spacing, m
+  Vec3 velocity = Vec3::Zero();
+  SourceLocation where;
+};
+
+struct BoundaryConfig {
+  int axis = 0;
+  double position = 0;
+  bool noSlip = false;  // fixed wall; false: roller (symmetry plane)
+  SourceLocation where;
+};
+
+enum class GaugeType { Velocity, InterfaceVelocity };
+
+struct GaugeConfig {
+  std::string name;
+  GaugeType type = GaugeType::Velocity;
+  std::vector<int> bodies;  // one body (velocity) or two (interface-velocity)
+  Vec3 at = Vec3::Zero();
+};
+
+struct SpallConfig {
+  std::string gauge;  // an interface-velocity gauge between target and window
+  int target = -1, window = -1;
+  int axis = 1;  // impact direction
+  std::optional<double> experimentStrength, experimentPlane;  // Pa; m above the rear face
+};
+
+struct Config {
+  std::string file, problem, deckText;
+  int dimension = 2;
+  double endTime = 0;
+  sph::Options sph;
+  std::vector<Material> materials;
+  std::vector<BodyConfig> bodies;
+  std::vector<BoundaryConfig> boundaries;
+  std::vector<GaugeConfig> gauges;
+  double outputEvery = 0;  // s; 0: first and last frame only
+  std::vector<std::string> fields;
+  long checkpointEverySteps = 0;
+  double checkpointEveryMinutes = 0;
+  std::optional<SpallConfig> spall;
+
+  int bodyIndex(const std::string& name) const;
+  std::string deckHash() const;  // FNV-1a 64 of the deck text, hex
+};
+
+// Reads and validates a deck; throws InputError naming file:line:col.
+Config readDeck(const std::string& path);
+
+}  // namespace shatter

@@ -1,0 +1,268 @@
+#include <cstdint>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "io/config.hpp"
+#include "io/material_reader.hpp"
+
+namespace shatter {
+
+namespace {
+
+int axisIndex(const YamlReader& r, const YAML::Node& node, const std::string& letter, int dimension) {
+  const int a = letter == "x" ? 0 : letter == "y" ? 1 : letter == "z" ? 2 : -1;
+  if (a < 0 || a >= dimension)
+    r.fail(node, "axis '" + letter + "' does not exist in " + std::to_string(dimension) + "D");
+  return a;
+}
+
+ShapeSpec readShape(const YamlReader& r, const YAML::Node& body, int dimension,
+                    const std::string& name) {
+  int found = 0;
+  ShapeSpec shape;
+  if (const auto n = body["box"]) {
+    r.allowKeys(n, {"min", "max"}, "box");
+    BoxSpec b;
+    b.lo = r.vector(r.require(n, "min", "box"), dimension, dim::length, "box min");
+    b.hi = r.vector(r.require(n, "max", "box"), dimension, dim::length, "box max");
+    for (int d = 0; d < dimension; ++d)
+      if (b.hi[d] <= b.lo[d]) r.fail(n, "box of body '" + name + "' has max <= min");
+    shape = b, ++found;
+  }
+  if (const auto n = body["sphere"]) {
+    r.allowKeys(n, {"center", "radius"}, "sphere");
+    SphereSpec s;
+    s.center = r.vector(r.require(n, "center", "sphere"), dimension, dim::length, "sphere center");
+    s.radius = r.quantity(r.require(n, "radius", "sphere"), dim::length, "radius", Range::positive());
+    shape = s, ++found;
+  }
+  if (const auto n = body["cylinder"]) {
+    r.allowKeys(n, {"base", "axis", "radius", "length"}, "cylinder");
+    CylinderSpec c;
+    c.base = r.vector(r.require(n, "base", "cylinder"), dimension, dim::length, "cylinder base");
+    c.axis = r.vector(r.require(n, "axis", "cylinder"), dimension, dim::none, "cylinder axis");
+    if (c.axis.norm() == 0) r.fail(n["axis"], "cylinder axis must not be zero");
+    c.axis.normalize();
+    c.radius = r.quantity(r.require(n, "radius", "cylinder"), dim::length, "radius", Range::positive());
+    c.length = r.quantity(r.require(n, "length", "cylinder"), dim::length, "length", Range::positive());
+    shape = c, ++found;
+  }
+  if (found != 1) r.fail(body, "body '" + name + "' needs exactly one shape: box, sphere or cylinder");
+  return shape;
+}
+
+void readSph(const YamlReader& r, const YAML::Node& n, sph::Options& o) {
+  r.allowKeys(n, {"kernel", "h_factor", "alpha", "beta", "artificial_stress",
+                  "artificial_stress_exponent", "xsph", "gradient_correction", "cfl", "sort_every"},
+              "sph");
+  if (n["kernel"]) {
+    const std::string k = r.text(n["kernel"], "kernel");
+    if (k == "cubic-spline")
+      o.kernel = sph::KernelType::CubicSpline;
+    else if (k == "wendland-c2")
+      o.kernel = sph::KernelType::WendlandC2;
+    else
+      r.fail(n["kernel"], "unknown kernel '" + k + "' (known: cubic-spline, wendland-c2)");
+  }
+  o.hFactor = r.quantity(n, "h_factor", dim::none, Range{0.8, 3.0}, o.hFactor);
+  o.alpha = r.quantity(n, "alpha", dim::none, Range{0.0, 10.0}, o.alpha);
+  o.beta = r.quantity(n, "beta", dim::none, Range{0.0, 20.0}, o.beta);
+  o.artificialStress = r.quantity(n, "artificial_stress", dim::none, Range{0.0, 1.0}, o.artificialStress);
+  o.artificialStressExponent =
+      r.quantity(n, "artificial_stress_exponent", dim::none, Range{1.0, 10.0}, o.artificialStressExponent);
+  o.xsph = r.quantity(n, "xsph", dim::none, Range{0.0, 1.0}, o.xsph);
+  if (n["gradient_correction"]) o.gradientCorrection = r.boolean(n["gradient_correction"], "gradient_correction");
+  o.cfl = r.quantity(n, "cfl", dim::none, Range{0.0, 1.0, true, false}, o.cfl);
+  o.sortEvery = static_cast<int>(r.quantity(n, "sort_every", dim::none, Range{0.0, 1e6}, o.sortEvery));
+}
+
+}  // namespace
+
+int Config::bodyIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    if (bodies[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::string Config::deckHash() const {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : deckText) h = (h ^ c) * 1099511628211ULL;
+  std::ostringstream s;
+  s << std::hex << h;
+  return s.str();
+}
+
+Config readDeck(const std::string& path) {
+  Config cfg;
+  cfg.file = path;
+  {
+    std::ifstream in(path);
+    if (!in) throw InputError("cannot read deck '" + path + "'");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    cfg.deckText = ss.str();
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(cfg.deckText);
+  } catch (const YAML::Exception& e) {
+    throw InputError("YAML syntax: " + e.msg, {path, e.mark.line + 1, e.mark.column + 1});
+  }
+  const YamlReader r(path);
+  if (!root.IsMap()) throw InputError("a deck must be a map of keys", {path, 1, 1});
+  r.allowKeys(root, {"problem", "description", "dimension", "end_time", "bodies", "boundaries",
+                     "gauges", "output", "checkpoint", "sph", "analysis"},
+              "the deck");
+  cfg.problem = root["problem"] ? r.text(root["problem"], "problem") : "unnamed";
+  const YAML::Node dimNode = r.require(root, "dimension", "the deck");
+  const std::string dimText = r.text(dimNode, "dimension");
+  if (dimText != "1" && dimText != "2" && dimText != "3") r.fail(dimNode, "dimension must be 1, 2 or 3");
+  cfg.dimension = std::stoi(dimText);
+  const int D = cfg.dimension;
+  cfg.endTime = r.quantity(r.require(root, "end_time", "the deck"), dim::time, "end_time", Range::positive());
+  if (root["sph"]) readSph(r, root["sph"], cfg.sph);
+
+  const YAML::Node bodies = r.require(root, "bodies", "the deck");
+  if (!bodies.IsMap() || bodies.size() == 0) r.fail(bodies, "bodies must be a map of named bodies");
+  const auto folders = presetFolders(path);
+  std::map<std::string, int> materialIndex;
+  for (const auto& kv : bodies) {
+    BodyConfig b;
+    b.name = kv.first.as<std::string>();
+    const YAML::Node n = kv.second;
+    b.where = r.where(kv.first);
+    r.allowKeys(n, {"material", "method", "resolution", "box", "sphere", "cylinder", "velocity"},
+                "body '" + b.name + "'");
+    const YAML::Node matNode = r.require(n, "material", "body '" + b.name + "'");
+    const std::string key = matNode.IsScalar() ? matNode.Scalar() : YAML::Dump(matNode);
+    if (auto it = materialIndex.find(key); it != materialIndex.end()) {
+      b.material = it->second;
+    } else {
+      cfg.materials.push_back(readMaterial(r, matNode, folders));
+      if (cfg.materials.back().name.empty()) cfg.materials.back().name = b.name;
+      b.material = materialIndex[key] = static_cast<int>(cfg.materials.size()) - 1;
+    }
+    if (n["method"] && r.text(n["method"], "method") != "sph")
+      r.fail(n["method"], "method '" + n["method"].Scalar() + "' is not available (known: sph)");
+    b.resolution = r.quantity(r.require(n, "resolution", "body '" + b.name + "'"), dim::length,
+                              "resolution", Range::positive());
+    b.shape = readShape(r, n, D, b.name);
+    if (n["velocity"]) b.velocity = r.vector(n["velocity"], D, dim::velocity, "velocity");
+    cfg.bodies.push_back(b);
+  }
+
+  if (const auto bs = root["boundaries"]) {
+    if (!bs.IsSequence()) r.fail(bs, "boundaries must be a list");
+    for (const auto& n : bs) {
+      r.allowKeys(n, {"type", "plane"}, "boundary");
+      BoundaryConfig b;
+      b.where = r.where(n);
+      const std::string type = r.text(r.require(n, "type", "boundary"), "boundary type");
+      if (type == "fixed")
+        b.noSlip = true;
+      else if (type != "roller" && type != "symmetry")
+        r.fail(n["type"], "unknown boundary type '" + type + "' (known: roller, symmetry, fixed)");
+      const YAML::Node plane = r.require(n, "plane", "boundary");
+      const std::string text = r.text(plane, "plane");
+      const auto eq = text.find('=');
+      if (eq == std::string::npos) r.fail(plane, "plane must read like 'x = 40 mm'");
+      std::string axis = text.substr(0, eq);
+      axis.erase(0, axis.find_first_not_of(' '));
+      axis.erase(axis.find_last_not_of(' ') + 1);
+      b.axis = axisIndex(r, plane, axis, D);
+      try {
+        b.position = parseAs(text.substr(eq + 1), dim::length);
+      } catch (const UnitError& e) {
+        r.fail(plane, std::string("plane position: ") + e.what());
+      }
+      cfg.boundaries.push_back(b);
+    }
+  }
+
+  if (const auto gs = root["gauges"]) {
+    if (!gs.IsMap()) r.fail(gs, "gauges must be a map of named gauges");
+    for (const auto& kv : gs) {
+      GaugeConfig g;
+      g.name = kv.first.as<std::string>();
+      const YAML::Node n = kv.second;
+      r.allowKeys(n, {"type", "body", "between", "at", "component"}, "gauge '" + g.name + "'");
+      const std::string type = r.text(r.require(n, "type", "gauge"), "gauge type");
+      auto bodyRef = [&](const YAML::Node& b) {
+        const int k = cfg.bodyIndex(r.text(b, "body"));
+        if (k < 0) r.fail(b, "gauge '" + g.name + "' names unknown body '" + b.Scalar() + "'");
+        return k;
+      };
+      if (type == "velocity") {
+        g.type = GaugeType::Velocity;
+        g.bodies.push_back(bodyRef(r.require(n, "body", "velocity gauge")));
+      } else if (type == "interface-velocity") {
+        g.type = GaugeType::InterfaceVelocity;
+        const YAML::Node between = r.require(n, "between", "interface-velocity gauge");
+        if (!between.IsSequence() || between.size() != 2)
+          r.fail(between, "between must list two bodies");
+        for (const auto& b : between) g.bodies.push_back(bodyRef(b));
+      } else {
+        r.fail(n["type"], "unknown gauge type '" + type + "' (known: velocity, interface-velocity)");
+      }
+      g.at = r.vector(r.require(n, "at", "gauge"), D, dim::length, "gauge position");
+      cfg.gauges.push_back(g);
+    }
+  }
+
+  if (const auto o = root["output"]) {
+    r.allowKeys(o, {"every", "fields"}, "output");
+    cfg.outputEvery = r.quantity(o, "every", dim::time, Range::nonNegative(), 0.0);
+    if (o["fields"]) {
+      for (const auto& f : o["fields"]) {
+        const std::string name = r.text(f, "field");
+        static const char* known[] = {"velocity", "pressure", "density", "damage", "stress",
+                                      "plastic_strain", "internal_energy", "body"};
+        bool ok = false;
+        for (const char* k : known) ok = ok || name == k;
+        if (!ok)
+          r.fail(f, "unknown field '" + name +
+                        "' (known: velocity, pressure, density, damage, stress, plastic_strain, "
+                        "internal_energy, body)");
+        cfg.fields.push_back(name);
+      }
+    }
+  }
+  if (cfg.fields.empty()) cfg.fields = {"velocity", "pressure", "density", "damage", "body"};
+
+  if (const auto c = root["checkpoint"]) {
+    r.allowKeys(c, {"every_steps", "every_minutes"}, "checkpoint");
+    cfg.checkpointEverySteps =
+        static_cast<long>(r.quantity(c, "every_steps", dim::none, Range::nonNegative(), 0.0));
+    cfg.checkpointEveryMinutes = r.quantity(c, "every_minutes", dim::none, Range::nonNegative(), 0.0);
+  }
+
+  if (const auto a = root["analysis"]) {
+    r.allowKeys(a, {"spall"}, "analysis");
+    if (const auto s = a["spall"]) {
+      r.allowKeys(s, {"gauge", "target", "window", "axis", "experiment"}, "spall analysis");
+      SpallConfig sc;
+      sc.gauge = r.text(r.require(s, "gauge", "spall analysis"), "gauge");
+      bool found = false;
+      for (const auto& g : cfg.gauges) found = found || (g.name == sc.gauge && g.type == GaugeType::InterfaceVelocity);
+      if (!found) r.fail(s["gauge"], "spall analysis needs an interface-velocity gauge named '" + sc.gauge + "'");
+      for (auto [key, slot] : {std::pair{"target", &sc.target}, std::pair{"window", &sc.window}}) {
+        const YAML::Node b = r.require(s, key, "spall analysis");
+        *slot = cfg.bodyIndex(r.text(b, key));
+        if (*slot < 0) r.fail(b, std::string("unknown body '") + b.Scalar() + "'");
+      }
+      sc.axis = s["axis"] ? axisIndex(r, s["axis"], r.text(s["axis"], "axis"), D) : D - 1;
+      if (const auto e = s["experiment"]) {
+        r.allowKeys(e, {"spall_strength", "spall_plane_above_rear_face", "source"}, "experiment");
+        if (e["spall_strength"])
+          sc.experimentStrength = r.quantity(e["spall_strength"], dim::pressure, "spall_strength");
+        if (e["spall_plane_above_rear_face"])
+          sc.experimentPlane = r.quantity(e["spall_plane_above_rear_face"], dim::length, "spall plane");
+      }
+      cfg.spall = sc;
+    }
+  }
+  return cfg;
+}
+
+}  // namespace shatter

@@ -1,0 +1,55 @@
+// Reading YAML nodes into checked values: every error names file:line:col of the node.
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <initializer_list>
+#include <limits>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/types.hpp"
+#include "core/units.hpp"
+
+namespace shatter {
+
+// Allowed range of a scalar, inclusive or exclusive at each end.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool loOpen = false, hiOpen = false;
+  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+  static Range nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  bool contains(double v) const {
+    return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
+  }
+  std::string str() const;
+};
+
+class YamlReader {
+ public:
+  explicit YamlReader(std::string file) : file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
+
+  SourceLocation where(const YAML::Node& node) const;
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const;
+
+  // Rejects keys of a map that are not in `allowed`; requires `node` to be a map.
+  void allowKeys(const YAML::Node& node, std::initializer_list<const char*> allowed,
+                 const std::string& what) const;
+  YAML::Node require(const YAML::Node& map, const char* key, const std::string& what) const;
+
+  std::string text(const YAML::Node& node, const std::string& what) const;
+  // A quantity with units, as a scalar or as {value: ..., source: ...}.
+  double quantity(const YAML::Node& node, const Dimension& dim, const std::string& what,
+                  Range range = {}) const;
+  double quantity(const YAML::Node& map, const char* key, const Dimension& dim, Range range,
+                  double fallback) const;
+  // A vector of `n` quantities, padded with zeros to three components.
+  Vec3 vector(const YAML::Node& node, int n, const Dimension& dim, const std::string& what) const;
+  bool boolean(const YAML::Node& node, const std::string& what) const;
+
+ private:
+  std::string file_;
+};
+
+}  // namespace shatter

@@ -1,0 +1,86 @@
+// Equations of state p(rho, e). Each model gives the pressure and its partial derivatives,
+// from which the isentropic sound speed c^2 = dp/drho|_e + (p/rho^2) dp/de|_rho follows.
+#pragma once
+#include <cmath>
+#include <concepts>
+#include <variant>
+
+namespace shatter {
+
+// Result of an EOS evaluation: pressure and partial derivatives.
+struct EosValue {
+  double p = 0;       // Pa
+  double dpdrho = 0;  // at constant e, m^2/s^2
+  double dpde = 0;    // at constant rho, kg/m^3
+  double soundSpeedSq(double rho) const { return dpdrho + p / (rho * rho) * dpde; }
+};
+
+template <class T>
+concept EquationOfState = requires(const T& eos, double rho, double e) {
+  { eos.evaluate(rho, e) } -> std::same_as<EosValue>;
+  { eos.bulkModulus() } -> std::same_as<double>;  // reference (ambient) bulk modulus, Pa
+};
+
+// Linear (Hookean) bulk response p = K mu, mu = rho/rho0 - 1.
+struct LinearEos {
+  double rho0 = 0, K = 0;
+  EosValue evaluate(double rho, double) const { return {K * (rho / rho0 - 1.0), K / rho0, 0.0}; }
+  double bulkModulus() const { return K; }
+};
+
+// Polynomial EOS p = K1 mu + K2 mu^2 + K3 mu^3 in compression and p = T mu in tension
+// (AUTODYN "polynomial" without the energy terms; JH-2 eq. 7.1 of seed 000).
+struct PolynomialEos {
+  double rho0 = 0, K1 = 0, K2 = 0, K3 = 0, T = 0;  // T: tension modulus (defaults to K1)
+  EosValue evaluate(double rho, double) const {
+    const double mu = rho / rho0 - 1.0;
+    if (mu < 0) return {T * mu, T / rho0, 0.0};
+    return {mu * (K1 + mu * (K2 + mu * K3)), (K1 + mu * (2 * K2 + 3 * K3 * mu)) / rho0, 0.0};
+  }
+  double bulkModulus() const { return K1; }
+};
+
+// Mie-Grueneisen EOS with a linear Us-up Hugoniot reference and Gamma rho = Gamma0 rho0
+// (e.g. Meyers, Dynamic Behavior of Materials, 1994, eqs. 4.24-4.31):
+// eta = 1 - rho0/rho, p_H = rho0 c0^2 eta / (1 - s eta)^2, e_H = p_H eta / (2 rho0),
+// p = p_H + Gamma0 rho0 (e - e_H). In tension (eta < 0) p_H = rho0 c0^2 eta.
+struct MieGruneisenEos {
+  double rho0 = 0, c0 = 0, s = 0, gamma0 = 0;
+  EosValue evaluate(double rho, double e) const {
+    const double eta = 1.0 - rho0 / rho;
+    const double k0 = rho0 * c0 * c0;
+    double pH, dpHdeta;
+    if (eta >= 0) {
+      const double den = 1.0 - s * eta;
+      pH = k0 * eta / (den * den);
+      dpHdeta = k0 * (1.0 + s * eta) / (den * den * den);
+    } else {
+      pH = k0 * eta;
+      dpHdeta = k0;
+    }
+    const double eH = pH * eta / (2.0 * rho0);
+    const double deHdeta = (pH + eta * dpHdeta) / (2.0 * rho0);
+    const double dpdeta = dpHdeta - gamma0 * rho0 * deHdeta;
+    const double detadrho = rho0 / (rho * rho);
+    return {pH + gamma0 * rho0 * (e - eH), dpdeta * detadrho, gamma0 * rho0};
+  }
+  double bulkModulus() const { return rho0 * c0 * c0; }
+};
+
+// Ideal gas p = (gamma - 1) rho e.
+struct IdealGasEos {
+  double gamma = 1.4;
+  EosValue evaluate(double rho, double e) const {
+    return {(gamma - 1.0) * rho * e, (gamma - 1.0) * e, (gamma - 1.0) * rho};
+  }
+  double bulkModulus() const { return 0.0; }
+};
+
+static_assert(EquationOfState<LinearEos>);
+static_assert(EquationOfState<PolynomialEos>);
+static_assert(EquationOfState<MieGruneisenEos>);
+static_assert(EquationOfState<IdealGasEos>);
+
+using Eos = std::variant<LinearEos, PolynomialEos, MieGruneisenEos, IdealGasEos>;
+
+}  // namespace shatter

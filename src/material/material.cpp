@@ -1,0 +1,68 @@
+#include "material/material.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+namespace shatter {
+
+namespace {
+
+EosValue evaluateEos(const Eos& eos, double rho, double e) {
+  return std::visit([&](const auto& m) { return m.evaluate(rho, e); }, eos);
+}
+
+// Opens or closes the smeared crack of CrackSoftening; see crack_softening.hpp.
+void applyCrack(const CrackSoftening& crack, const Material& mat, const PointKinematics& k,
+                PointState& s) {
+  const double K = mat.bulkModulus();
+  const double G = mat.shearModulus();
+  const double M = K + 4.0 * G / 3.0;
+  const double eps_f = crack.failureStrain(k.h);
+  double& eps_o = s.history[kCrackOpening];
+  double& eps_m = s.history[kCrackMaxOpening];
+
+  Eigen::SelfAdjointEigenSolver<Mat3> eig;
+  eig.computeDirect(s.sigma());
+  const double sigma1 = eig.eigenvalues()(2);  // ascending order: the largest is last
+  const Vec3 n = eig.eigenvectors().col(2);
+
+  double delta = crack.openingIncrement(sigma1, M, eps_o, eps_m, eps_f);
+  if (delta == 0.0 && eps_o > 0.0 && sigma1 < 0.0) delta = std::max(sigma1 / M, -eps_o);
+  if (delta == 0.0) return;
+
+  s.S -= 2.0 * G * delta * deviator(n * n.transpose());
+  eps_o = std::max(0.0, eps_o + delta);
+  eps_m = std::max(eps_m, eps_o);
+  s.p = evaluateEos(mat.eos, k.rho * (1.0 + eps_o), s.e).p;
+  s.damage = std::min(1.0, eps_m / eps_f);
+}
+
+}  // namespace
+
+void Material::update(const PointKinematics& k, PointState& s) const {
+  std::visit([&](const auto& m) { m.update(k, s); }, strength);
+  s.p = evaluateEos(eos, k.rho * (1.0 + s.history[kCrackOpening]), s.e).p;
+  if (const auto* crack = std::get_if<CrackSoftening>(&failure)) applyCrack(*crack, *this, k, s);
+}
+
+double Material::soundSpeed(double rho, const PointState& s) const {
+  const double c2 = evaluateEos(eos, rho, s.e).soundSpeedSq(rho);
+  // Floor at 1 % of the reference bulk wave speed squared: a stretched solid keeps a finite
+  // signal speed for the time step.
+  const double cRef2 = bulkModulus() / rho0;
+  const double bulk = std::max(c2, 0.01 * cRef2);
+  return std::sqrt(std::max(bulk, 0.0) + 4.0 * shearModulus() / (3.0 * rho));
+}
+
+double Material::pressure(double rho, double e) const { return evaluateEos(eos, rho, e).p; }
+
+double Material::shearModulus() const {
+  return std::visit([](const auto& m) { return m.shearModulus(); }, strength);
+}
+
+double Material::bulkModulus() const {
+  return std::visit([](const auto& m) { return m.bulkModulus(); }, eos);
+}
+
+}  // namespace shatter

@@ -1,0 +1,34 @@
+// A material: an equation of state x a strength model x a failure model, with one pointwise
+// update called by every solver. The model choice is a std::variant fixed when the deck is read.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "material/crack_softening.hpp"
+#include "material/eos.hpp"
+#include "material/point.hpp"
+#include "material/strength.hpp"
+
+namespace shatter {
+
+class Material {
+ public:
+  std::string name;
+  double rho0 = 0;  // reference density, kg/m^3
+  Eos eos;
+  Strength strength;
+  Failure failure;
+  std::vector<std::string> citations;  // printed when a run uses the material
+
+  // Advances deviatoric stress, pressure, plastic strain and damage over one step.
+  void update(const PointKinematics& k, PointState& s) const;
+  // Longitudinal sound speed sqrt(c_bulk^2 + 4G/(3 rho)), m/s, used for the time step.
+  double soundSpeed(double rho, const PointState& s) const;
+  // Pressure from the EOS alone (no failure), Pa.
+  double pressure(double rho, double e) const;
+  double shearModulus() const;
+  double bulkModulus() const;
+  bool isFluid() const { return std::holds_alternative<NoStrength>(strength); }
+};
+
+}  // namespace shatter

@@ -1,0 +1,58 @@
+// Deviatoric strength models. Each advances the deviatoric stress S with the Jaumann rate
+// dS/dt = 2 G dev(D) + W S - S W and, where it has a yield surface, returns S to it.
+#pragma once
+#include <concepts>
+#include <variant>
+
+#include "material/point.hpp"
+
+namespace shatter {
+
+template <class T>
+concept StrengthModel = requires(const T& m, const PointKinematics& k, PointState& s) {
+  { m.update(k, s) } -> std::same_as<void>;
+  { m.shearModulus() } -> std::same_as<double>;
+};
+
+// Elastic trial deviatoric stress after one step of the Jaumann rate.
+inline Mat3 jaumannTrial(const Mat3& S, const PointKinematics& k, double G) {
+  return S + k.dt * (2.0 * G * deviator(k.D) + k.W * S - S * k.W);
+}
+
+// A fluid: no deviatoric stress.
+struct NoStrength {
+  void update(const PointKinematics&, PointState& s) const { s.S.setZero(); }
+  double shearModulus() const { return 0.0; }
+};
+
+// Linear elastic (hypoelastic) shear response.
+struct ElasticStrength {
+  double G = 0;  // shear modulus, Pa
+  void update(const PointKinematics& k, PointState& s) const { s.S = jaumannTrial(s.S, k, G); }
+  double shearModulus() const { return G; }
+};
+
+// Von Mises elastic-perfectly-plastic with radial return (Wilkins 1964; Simo & Hughes,
+// Computational Inelasticity, 1998, box 3.1). Damage D scales the yield stress by (1 - D).
+struct VonMisesStrength {
+  double G = 0;  // shear modulus, Pa
+  double Y = 0;  // yield stress, Pa
+  void update(const PointKinematics& k, PointState& s) const {
+    s.S = jaumannTrial(s.S, k, G);
+    const double yield = Y * (1.0 - s.damage);
+    const double q = vonMises(s.S);
+    if (q > yield) {
+      s.S *= yield / q;
+      s.eps_p += (q - yield) / (3.0 * G);
+    }
+  }
+  double shearModulus() const { return G; }
+};
+
+static_assert(StrengthModel<NoStrength>);
+static_assert(StrengthModel<ElasticStrength>);
+static_assert(StrengthModel<VonMisesStrength>);
+
+using Strength = std::variant<NoStrength, ElasticStrength, VonMisesStrength>;
+
+}  // namespace shatter

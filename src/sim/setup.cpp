@@ -1,0 +1,59 @@
+#include "sim/setup.hpp"
+
+#include "geometry/shapes.hpp"
+
+namespace shatter {
+
+namespace {
+
+template <int Dim>
+Shape<Dim> toShape(const ShapeSpec& spec) {
+  if (const auto* b = std::get_if<BoxSpec>(&spec))
+    return Box<Dim>{b->lo.head<Dim>(), b->hi.head<Dim>()};
+  if (const auto* s = std::get_if<SphereSpec>(&spec))
+    return Sphere<Dim>{s->center.head<Dim>(), s->radius};
+  const auto& c = std::get<CylinderSpec>(spec);
+  return Cylinder<Dim>{c.base.head<Dim>(), c.axis.head<Dim>().normalized(), c.radius, c.length};
+}
+
+}  // namespace
+
+template <int Dim>
+sph::Solver<Dim> buildSolver(const Config& cfg) {
+  std::vector<std::string> names;
+  for (const auto& b : cfg.bodies) names.push_back(b.name);
+  sph::Particles<Dim> p;
+  std::int64_t nextId = 0;
+  for (std::size_t bi = 0; bi < cfg.bodies.size(); ++bi) {
+    const auto& b = cfg.bodies[bi];
+    const Material& mat = cfg.materials[b.material];
+    const auto lattice = fillLattice<Dim>(toShape<Dim>(b.shape), b.resolution);
+    if (lattice.points.empty())
+      throw InputError("body '" + b.name + "' holds no particle at resolution " +
+                           std::to_string(b.resolution) + " m",
+                       b.where);
+    PointState s;
+    s.p = mat.pressure(mat.rho0, 0.0);
+    for (const auto& x : lattice.points)
+      p.addReal(x, b.velocity.head<Dim>(), mat.rho0 * lattice.cellVolume, mat.rho0,
+                cfg.sph.hFactor * lattice.spacing, lattice.spacing, s, b.material,
+                static_cast<int>(bi), nextId++);
+  }
+  std::vector<sph::MirrorPlane> planes;
+  for (const auto& bc : cfg.boundaries) {
+    sph::MirrorPlane plane{bc.axis, bc.position, bc.noSlip, 1};
+    std::size_t above = 0;
+    for (const auto& x : p.x) above += x[bc.axis] > bc.position;
+    plane.side = 2 * above >= p.x.size() ? 1 : -1;
+    planes.push_back(plane);
+  }
+  sph::Solver<Dim> solver(cfg.sph, cfg.materials, planes, names);
+  solver.particles() = std::move(p);
+  return solver;
+}
+
+template sph::Solver<1> buildSolver<1>(const Config&);
+template sph::Solver<2> buildSolver<2>(const Config&);
+template sph::Solver<3> buildSolver<3>(const Config&);
+
+}  // namespace shatter

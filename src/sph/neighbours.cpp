@@ -1,0 +1,162 @@
+#include "sph/neighbours.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
+namespace shatter::sph {
+
+namespace {
+
+template <int Dim>
+struct Grid {
+  Vec<Dim> origin;
+  double cell = 1;
+  std::array<std::int64_t, Dim> n{};
+
+  std::array<std::int64_t, Dim> coords(const Vec<Dim>& p) const {
+    std::array<std::int64_t, Dim> c{};
+    for (int d = 0; d < Dim; ++d)
+      c[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>((p[d] - origin[d]) / cell), 0,
+                                      n[d] - 1);
+    return c;
+  }
+  std::int64_t flat(const std::array<std::int64_t, Dim>& c) const {
+    std::int64_t k = 0;
+    for (int d = Dim - 1; d >= 0; --d) k = k * n[d] + c[d];
+    return k;
+  }
+  std::int64_t total() const {
+    std::int64_t t = 1;
+    for (int d = 0; d < Dim; ++d) t *= n[d];
+    return t;
+  }
+};
+
+// Grid covering the particles with cells of at least `cell`; enlarged so that the number of
+// cells stays below 4 per particle (keeps memory O(N) when fragments fly apart).
+template <int Dim>
+Grid<Dim> makeGrid(const std::vector<Vec<Dim>>& x, double cell) {
+  Grid<Dim> g;
+  Vec<Dim> lo = x.front(), hi = x.front();
+  for (const auto& p : x) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  g.origin = lo;
+  g.cell = cell;
+  const double limit = 4.0 * static_cast<double>(x.size()) + 64.0;
+  for (;;) {
+    double cells = 1;
+    for (int d = 0; d < Dim; ++d) {
+      g.n[d] = static_cast<std::int64_t>((hi[d] - lo[d]) / g.cell) + 1;
+      cells *= static_cast<double>(g.n[d]);
+    }
+    if (cells <= limit) return g;
+    g.cell *= 1.5;
+  }
+}
+
+std::uint64_t spreadBits(std::uint64_t v, int dim) {
+  std::uint64_t out = 0;
+  const int bits = 63 / dim;
+  for (int b = 0; b < bits; ++b) out |= ((v >> b) & 1ULL) << (b * dim);
+  return out;
+}
+
+}  // namespace
+
+template <int Dim>
+void CellList<Dim>::build(const std::vector<Vec<Dim>>& x, const std::vector<double>& radius,
+                          std::size_t nQuery, NeighbourList& out) {
+  const std::size_t n = x.size();
+  const double rMax = *std::max_element(radius.begin(), radius.end());
+  const Grid<Dim> g = makeGrid(x, 2.0 * rMax);
+  const std::int64_t nCells = g.total();
+
+  particleCell_.resize(n);
+  cellStart_.assign(static_cast<std::size_t>(nCells) + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    particleCell_[i] = static_cast<std::uint32_t>(g.flat(g.coords(x[i])));
+    ++cellStart_[particleCell_[i] + 1];
+  }
+  std::partial_sum(cellStart_.begin(), cellStart_.end(), cellStart_.begin());
+  cellParticles_.resize(n);
+  {
+    std::vector<std::uint32_t> fill(cellStart_.begin(), cellStart_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) cellParticles_[fill[particleCell_[i]]++] = i;
+  }
+
+  const int nThreads = omp_get_max_threads();
+  threadIndex_.resize(static_cast<std::size_t>(nThreads));
+  out.offset.assign(nQuery + 1, 0);
+  std::vector<std::size_t> threadBegin(static_cast<std::size_t>(nThreads) + 1, 0);
+
+#pragma omp parallel num_threads(nThreads)
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    const std::size_t begin = nQuery * static_cast<std::size_t>(t) / nt;
+    const std::size_t end = nQuery * static_cast<std::size_t>(t + 1) / nt;
+    auto& local = threadIndex_[static_cast<std::size_t>(t)];
+    local.clear();
+    for (std::size_t i = begin; i < end; ++i) {
+      const auto c = g.coords(x[i]);
+      std::array<std::int64_t, Dim> lo, hi, k;
+      for (int d = 0; d < Dim; ++d) {
+        lo[d] = std::max<std::int64_t>(c[d] - 1, 0);
+        hi[d] = std::min<std::int64_t>(c[d] + 1, g.n[d] - 1);
+        k[d] = lo[d];
+      }
+      const std::size_t before = local.size();
+      for (;;) {
+        const auto cell = static_cast<std::size_t>(g.flat(k));
+        for (std::uint32_t s = cellStart_[cell]; s < cellStart_[cell + 1]; ++s) {
+          const std::uint32_t j = cellParticles_[s];
+          if (j == i) continue;
+          const double reach = radius[i] + radius[j];
+          if ((x[i] - x[j]).squaredNorm() < reach * reach) local.push_back(j);
+        }
+        int d = 0;
+        while (d < Dim && ++k[d] > hi[d]) k[d] = lo[d], ++d;
+        if (d == Dim) break;
+      }
+      out.offset[i + 1] = local.size() - before;
+    }
+    threadBegin[static_cast<std::size_t>(t) + 1] = local.size();
+#pragma omp barrier
+#pragma omp single
+    {
+      std::partial_sum(threadBegin.begin(), threadBegin.end(), threadBegin.begin());
+      std::partial_sum(out.offset.begin(), out.offset.end(), out.offset.begin());
+      out.index.resize(threadBegin.back());
+    }
+    std::copy(local.begin(), local.end(),
+              out.index.begin() + static_cast<std::ptrdiff_t>(threadBegin[t]));
+  }
+}
+
+template <int Dim>
+std::vector<std::uint32_t> CellList<Dim>::mortonOrder(const std::vector<Vec<Dim>>& x,
+                                                      std::size_t n, double cell) {
+  std::vector<Vec<Dim>> pts(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
+  const Grid<Dim> g = makeGrid(pts, cell);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto c = g.coords(pts[i]);
+    std::uint64_t key = 0;
+    for (int d = 0; d < Dim; ++d)
+      key |= spreadBits(static_cast<std::uint64_t>(c[d]), Dim) << d;
+    keys[i] = {key, static_cast<std::uint32_t>(i)};
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = keys[i].second;
+  return order;
+}
+
+template class CellList<1>;
+template class CellList<2>;
+template class CellList<3>;
+
+}  // namespace shatter::sph

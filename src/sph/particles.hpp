@@ -1,0 +1,57 @@
+// Particle storage of the SPH solver: structure of arrays, real particles first, then ghost
+// (mirror) particles that boundaries append each step.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/types.hpp"
+#include "material/point.hpp"
+
+namespace shatter::sph {
+
+template <int Dim>
+struct Particles {
+  // Per particle, real and ghost.
+  std::vector<Vec<Dim>> x, v;
+  std::vector<double> m, rho, h, cs;
+  std::vector<PointState> state;
+  std::vector<std::int32_t> material, body;
+  std::vector<Mat<Dim>> R;  // artificial stress (only when enabled)
+  // Per real particle.
+  std::vector<std::int64_t> id;
+  std::vector<Vec<Dim>> a, xsph;
+  std::vector<double> de, spacing;  // energy rate; initial lattice spacing (cell size), m
+  std::vector<Mat<Dim>> gradV;
+  std::vector<double> muMax;        // largest viscosity mu over neighbours (time step)
+
+  std::size_t nReal = 0;
+  std::size_t size() const { return x.size(); }
+
+  // Applies f to each per-particle field that is carried by real and ghost particles.
+  template <class F>
+  void forEachSharedField(F&& f) {
+    f(x), f(v), f(m), f(rho), f(h), f(cs), f(state), f(material), f(body);
+  }
+  // Applies f to each field that only real particles carry and that persists between steps.
+  template <class F>
+  void forEachRealField(F&& f) {
+    f(id), f(a), f(xsph), f(de), f(spacing);
+  }
+
+  void resizeGhosts(std::size_t total) {
+    forEachSharedField([&](auto& field) { field.resize(total); });
+  }
+
+  // Appends one real particle (only valid while there are no ghosts).
+  void addReal(const Vec<Dim>& pos, const Vec<Dim>& vel, double mass, double density,
+               double smoothing, double dx, const PointState& s, int mat, int bod,
+               std::int64_t globalId) {
+    x.push_back(pos), v.push_back(vel), m.push_back(mass), rho.push_back(density);
+    h.push_back(smoothing), cs.push_back(0.0), state.push_back(s), material.push_back(mat);
+    body.push_back(bod), id.push_back(globalId), a.push_back(Vec<Dim>::Zero());
+    xsph.push_back(Vec<Dim>::Zero()), de.push_back(0.0), spacing.push_back(dx);
+    nReal = x.size();
+  }
+};
+
+}  // namespace shatter::sph

@@ -1,0 +1,335 @@
+#include "sph/solver.hpp"
+
+#include <omp.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace shatter::sph {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Reflection of a 3 x 3 tensor through the plane normal to `axis`.
+Mat3 reflect(Mat3 S, int axis) {
+  S.row(axis) *= -1.0;
+  S.col(axis) *= -1.0;
+  return S;
+}
+
+// 10 %: room for h to grow within a step without losing neighbours.
+constexpr double kSearchSkin = 1.1;
+
+}  // namespace
+
+template <int Dim>
+Solver<Dim>::Solver(Options options, std::vector<Material> materials,
+                    std::vector<MirrorPlane> planes, std::vector<std::string> bodyNames)
+    : options_(options),
+      materials_(std::move(materials)),
+      planes_(std::move(planes)),
+      bodyNames_(std::move(bodyNames)) {
+  kernel_.type = options_.kernel;
+}
+
+template <int Dim>
+void Solver<Dim>::initialise() {
+  p_.nReal = p_.id.size();
+  p_.gradV.assign(p_.nReal, Mat<Dim>::Zero());
+  p_.muMax.assign(p_.nReal, 0.0);
+  evaluate(0.0);
+  dt_ = stableStep();
+}
+
+template <int Dim>
+void Solver<Dim>::step() {
+  if (options_.sortEvery > 0 && steps_ % options_.sortEvery == 0) sortParticles();
+  const double dt = dt_;
+  auto t0 = Clock::now();
+  const auto n = static_cast<std::int64_t>(p_.nReal);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    p_.v[i] += 0.5 * dt * p_.a[i];
+    p_.x[i] += dt * (p_.v[i] + p_.xsph[i]);
+    p_.state[i].e += 0.5 * dt * p_.de[i];
+  }
+  times_.integration += since(t0);
+  evaluate(dt);
+  t0 = Clock::now();
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    p_.v[i] += 0.5 * dt * p_.a[i];
+    p_.state[i].e += 0.5 * dt * p_.de[i];
+  }
+  time_ += dt;
+  ++steps_;
+  checkState();
+  const double next = stableStep();
+  if (next < 1e-6 * dt) {
+    std::ostringstream msg;
+    msg << "time step collapsed from " << dt << " s to " << next << " s at t = " << time_
+        << " s";
+    throw InstabilityError(msg.str());
+  }
+  dt_ = next;
+  times_.integration += since(t0);
+}
+
+template <int Dim>
+void Solver<Dim>::sortParticles() {
+  const double cell = 2.0 * p_.h[0];
+  const auto order = CellList<Dim>::mortonOrder(p_.x, p_.nReal, cell);
+  auto permute = [&](auto& field) {
+    if (field.size() < p_.nReal) return;
+    auto copy = field;
+    copy.resize(p_.nReal);
+    for (std::size_t k = 0; k < p_.nReal; ++k) copy[k] = field[order[k]];
+    field = std::move(copy);
+  };
+  p_.resizeGhosts(p_.nReal);
+  p_.forEachSharedField(permute);
+  p_.forEachRealField(permute);
+}
+
+template <int Dim>
+void Solver<Dim>::buildGhosts() {
+  p_.resizeGhosts(p_.nReal);
+  ghostSource_.clear();
+  ghostPlane_.clear();
+  for (std::size_t k = 0; k < planes_.size(); ++k) {
+    const auto& plane = planes_[k];
+    const std::size_t existing = p_.size();
+    for (std::size_t i = 0; i < existing; ++i) {
+      const double dist = (p_.x[i][plane.axis] - plane.position) * plane.side;
+      if (dist < 0 || dist >= Kernel<Dim>::kSupport * kSearchSkin * p_.h[i]) continue;
+      Vec<Dim> xg = p_.x[i];
+      xg[plane.axis] = plane.position - (p_.x[i][plane.axis] - plane.position);
+      Vec<Dim> vg = p_.v[i];
+      if (plane.noSlip)
+        vg = -vg;
+      else
+        vg[plane.axis] = -vg[plane.axis];
+      p_.x.push_back(xg), p_.v.push_back(vg), p_.m.push_back(p_.m[i]);
+      p_.rho.push_back(p_.rho[i]), p_.h.push_back(p_.h[i]), p_.cs.push_back(p_.cs[i]);
+      PointState s = p_.state[i];
+      s.S = reflect(s.S, plane.axis);
+      p_.state.push_back(s), p_.material.push_back(p_.material[i]);
+      p_.body.push_back(p_.body[i]);
+      ghostSource_.push_back(static_cast<std::uint32_t>(i));
+      ghostPlane_.push_back(static_cast<std::int8_t>(k));
+    }
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::refreshGhosts() {
+  for (std::size_t g = 0; g < ghostSource_.size(); ++g) {
+    const std::size_t i = p_.nReal + g, src = ghostSource_[g];
+    p_.rho[i] = p_.rho[src], p_.h[i] = p_.h[src], p_.cs[i] = p_.cs[src];
+    p_.state[i] = p_.state[src];
+    p_.state[i].S = reflect(p_.state[src].S, planes_[ghostPlane_[g]].axis);
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::evaluate(double dt) {
+  auto t0 = Clock::now();
+  buildGhosts();
+  radius_.resize(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    radius_[i] = 0.5 * Kernel<Dim>::kSupport * kSearchSkin * p_.h[i];
+  cells_.build(p_.x, radius_, p_.nReal, nl_);
+  times_.neighbours += since(t0);
+
+  t0 = Clock::now();
+  velocityGradients();
+  times_.forces += since(t0);
+
+  t0 = Clock::now();
+  updateMaterials(dt);
+  refreshGhosts();
+  times_.material += since(t0);
+
+  t0 = Clock::now();
+  if (options_.artificialStress > 0) artificialStress();
+  forces();
+  times_.forces += since(t0);
+}
+
+template <int Dim>
+void Solver<Dim>::velocityGradients() {
+  const auto n = static_cast<std::int64_t>(p_.nReal);
+  const bool xsph = options_.xsph > 0;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    Mat<Dim> grad = Mat<Dim>::Zero(), moment = Mat<Dim>::Zero();
+    Vec<Dim> smooth = Vec<Dim>::Zero();
+    for (std::size_t k = nl_.offset[i]; k < nl_.offset[i + 1]; ++k) {
+      const std::uint32_t j = nl_.index[k];
+      const Vec<Dim> xij = p_.x[i] - p_.x[j];
+      const double r = xij.norm();
+      const double hij = 0.5 * (p_.h[i] + p_.h[j]);
+      if (r >= Kernel<Dim>::kSupport * hij || r == 0.0) continue;
+      const Vec<Dim> gradW = (kernel_.derivative(r, hij) / r) * xij;
+      const double Vj = p_.m[j] / p_.rho[j];
+      grad += Vj * (p_.v[j] - p_.v[i]) * gradW.transpose();
+      moment -= Vj * xij * gradW.transpose();
+      if (xsph)
+        smooth += (2.0 * p_.m[j] / (p_.rho[i] + p_.rho[j]) * kernel_.value(r, hij)) *
+                  (p_.v[j] - p_.v[i]);
+    }
+    if (options_.gradientCorrection && std::abs(moment.determinant()) > 1e-3)
+      grad = grad * moment.inverse();
+    p_.gradV[i] = grad;
+    p_.xsph[i] = options_.xsph * smooth;
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::updateMaterials(double dt) {
+  const auto n = static_cast<std::int64_t>(p_.nReal);
+  const double invDim = 1.0 / Dim;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Mat<Dim>& L = p_.gradV[i];
+    p_.rho[i] *= std::exp(-dt * L.trace());
+    p_.h[i] = options_.hFactor * std::pow(p_.m[i] / p_.rho[i], invDim);
+    PointKinematics k;
+    k.D = embed3<Dim>(0.5 * (L + L.transpose()));
+    k.W = embed3<Dim>(0.5 * (L - L.transpose()));
+    k.rho = p_.rho[i];
+    k.dt = dt;
+    k.h = p_.h[i] / options_.hFactor;
+    const Material& mat = materials_[p_.material[i]];
+    mat.update(k, p_.state[i]);
+    p_.cs[i] = mat.soundSpeed(p_.rho[i], p_.state[i]);
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::artificialStress() {
+  const auto n = static_cast<std::int64_t>(p_.size());
+  p_.R.resize(p_.size());
+  const double eps = options_.artificialStress;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Mat<Dim> sigma = p_.state[i].sigma().template topLeftCorner<Dim, Dim>();
+    Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig(sigma);
+    Vec<Dim> r = Vec<Dim>::Zero();
+    const double rho2 = p_.rho[i] * p_.rho[i];
+    for (int d = 0; d < Dim; ++d)
+      if (eig.eigenvalues()[d] > 0) r[d] = -eps * eig.eigenvalues()[d] / rho2;
+    p_.R[i] = eig.eigenvectors() * r.asDiagonal() * eig.eigenvectors().transpose();
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::forces() {
+  const std::size_t total = p_.size();
+  sigmaRho2_.resize(total);
+  for (std::size_t i = 0; i < total; ++i)
+    sigmaRho2_[i] = p_.state[i].sigma().template topLeftCorner<Dim, Dim>() /
+                    (p_.rho[i] * p_.rho[i]);
+  const auto n = static_cast<std::int64_t>(p_.nReal);
+  const double alpha = options_.alpha, beta = options_.beta;
+  const bool useR = options_.artificialStress > 0;
+  const double nExp = options_.artificialStressExponent;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    Vec<Dim> acc = Vec<Dim>::Zero();
+    double dedt = 0.0, muMax = 0.0;
+    for (std::size_t k = nl_.offset[i]; k < nl_.offset[i + 1]; ++k) {
+      const std::uint32_t j = nl_.index[k];
+      const Vec<Dim> xij = p_.x[i] - p_.x[j];
+      const double r = xij.norm();
+      const double hij = 0.5 * (p_.h[i] + p_.h[j]);
+      if (r >= Kernel<Dim>::kSupport * hij || r == 0.0) continue;
+      const Vec<Dim> gradW = (kernel_.derivative(r, hij) / r) * xij;
+      const Vec<Dim> vij = p_.v[i] - p_.v[j];
+      Mat<Dim> A = sigmaRho2_[i] + sigmaRho2_[j];
+      const double vx = vij.dot(xij);
+      if (vx < 0) {
+        const double mu = hij * vx / (r * r + 0.01 * hij * hij);
+        const double cbar = 0.5 * (p_.cs[i] + p_.cs[j]);
+        const double rhobar = 0.5 * (p_.rho[i] + p_.rho[j]);
+        A.diagonal().array() -= (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+        muMax = std::max(muMax, -mu);
+      }
+      if (useR) {
+        const double spacing = hij / options_.hFactor;
+        const double f = kernel_.value(r, hij) / kernel_.value(spacing, hij);
+        A += std::pow(f, nExp) * (p_.R[i] + p_.R[j]);
+      }
+      const Vec<Dim> Ag = A * gradW;
+      acc += p_.m[j] * Ag;
+      dedt -= 0.5 * p_.m[j] * vij.dot(Ag);
+    }
+    p_.a[i] = acc;
+    p_.de[i] = dedt;
+    p_.muMax[i] = muMax;
+  }
+}
+
+template <int Dim>
+double Solver<Dim>::stableStep() const {
+  double dt = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p_.nReal; ++i) {
+    const double h = p_.h[i];
+    const double signal = p_.cs[i] + 1.2 * (options_.alpha * p_.cs[i] + options_.beta * p_.muMax[i]);
+    dt = std::min(dt, h / signal);
+    const double acc = p_.a[i].norm();
+    if (acc > 0) dt = std::min(dt, std::sqrt(h / acc));
+  }
+  return options_.cfl * dt;
+}
+
+template <int Dim>
+void Solver<Dim>::checkState() const {
+  for (std::size_t i = 0; i < p_.nReal; ++i) {
+    const char* bad = nullptr;
+    if (!std::isfinite(p_.rho[i]) || p_.rho[i] <= 0)
+      bad = "density";
+    else if (!p_.x[i].allFinite())
+      bad = "position";
+    else if (!p_.v[i].allFinite())
+      bad = "velocity";
+    else if (!std::isfinite(p_.state[i].e))
+      bad = "internal energy";
+    else if (!std::isfinite(p_.state[i].p) || !p_.state[i].S.allFinite())
+      bad = "stress";
+    if (!bad) continue;
+    std::ostringstream msg;
+    msg << "body '" << bodyNames_[p_.body[i]] << "', particle " << p_.id[i] << ": " << bad
+        << " became invalid at t = " << time_ << " s, step " << steps_ << " (density "
+        << p_.rho[i] << " kg/m^3)";
+    throw InstabilityError(msg.str());
+  }
+}
+
+template <int Dim>
+Totals Solver<Dim>::totals() const {
+  Totals t;
+  for (std::size_t i = 0; i < p_.nReal; ++i) {
+    t.kinetic += 0.5 * p_.m[i] * p_.v[i].squaredNorm();
+    t.internal += p_.m[i] * p_.state[i].e;
+    t.momentum.template head<Dim>() += p_.m[i] * p_.v[i];
+    t.momentumScale += p_.m[i] * p_.v[i].norm();
+  }
+  return t;
+}
+
+template class Solver<1>;
+template class Solver<2>;
+template class Solver<3>;
+
+}  // namespace shatter::sph
