@@ -1,5 +1,6 @@
 # Flyer-plate spall in Westerly granite, shot 1 of seed 003 (Table 2): an 8.85 mm aluminium
-# flyer at 91.5 m/s strikes a 19.05 mm granite plate backed by a PMMA window. Plane strain,
+# flyer at 91.5 m/s strikes a 19.05 mm granite plate backed by a 20 mm PMMA window (thick enough that its rear-face
+# reflection returns after 18 us). Plane strain,
 # roller sides; the VISAR gauge records the granite/PMMA interface velocity, from which the spall
 # strength follows by seed 003 eq. (3). Runs in about a minute on 2 cores:
 #   build/shatter run examples/flyer-plate-granite.yaml --out runs/flyer
@@ -19,12 +20,13 @@ bodies:
   window:
     material: pmma
     resolution: 0.2 mm
-    box: {min: [0, -12 mm], max: [10 mm, 0]}
+    box: {min: [0, -20 mm], max: [10 mm, 0]}
+bonded: [[target, window]]   # the window is glued; the flyer only touches the target
 boundaries:
   - {type: roller, plane: x = 0}
   - {type: roller, plane: x = 10 mm}
 gauges:
-  visar: {type: interface-velocity, between: [target, window], at: [5 mm, 0], component: y}
+  visar: {type: interface-velocity, between: [target, window], at: [5 mm, 0]}
 output: {every: 1 us, fields: [velocity, pressure, damage, density, body]}
 sph: {kernel: cubic-spline, h_factor: 1.3, alpha: 1.0, beta: 2.0}
 analysis:

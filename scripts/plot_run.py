@@ -87,12 +87,14 @@ def title(text, summary):
 
 def annotate_spall(ax, spall):
     """Mark V_max / V_min on the VISAR plot and print the spall strength."""
+    sign = spall.get("sign", 1.0)
     for v_key, t_key, tag, off, ha in (("v_max_m_per_s", "t_max_s", "$V_{max}$", (-9, -2), "right"),
                                        ("v_min_m_per_s", "t_min_s", "$V_{min}$", (8, -8), "left")):
         v, t = spall.get(v_key), spall.get(t_key)
         if isinstance(v, (int, float)) and isinstance(t, (int, float)):
+            v = v * sign
             ax.plot([t * 1e6], [v], "o", ms=7, mfc="none", mec="crimson", mew=1.5, zorder=5)
-            ax.annotate("%s = %.1f m/s" % (tag, v), (t * 1e6, v), xytext=off, textcoords="offset points",
+            ax.annotate("%s = %.1f m/s" % (tag, abs(v)), (t * 1e6, v), xytext=off, textcoords="offset points",
                         ha=ha, va="top", fontsize=9, color="crimson")
     lines = []
     sim, exp = spall.get("spall_strength_Pa"), spall.get("experiment_spall_strength_Pa")

@@ -11,7 +11,8 @@ double longitudinalImpedance(double rho0, double K, double G) {
 
 SpallResult spallFromInterfaceVelocity(const std::vector<double>& time,
                                        const std::vector<double>& speed, double zTarget,
-                                       double zWindow, double riseFraction) {
+                                       double zWindow, double riseFraction,
+                                       double dropFraction) {
   if (time.size() != speed.size() || time.empty())
     throw std::invalid_argument("spall analysis needs a non-empty velocity history");
   SpallResult r;
@@ -19,10 +20,14 @@ SpallResult spallFromInterfaceVelocity(const std::vector<double>& time,
   for (std::size_t i = 0; i < speed.size(); ++i)
     if (speed[i] > speed[iMax]) iMax = i;
   r.vMax = speed[iMax], r.tMax = time[iMax];
+  // The pull-back minimum: once the speed has fallen below (1 - dropFraction) of the peak, the
+  // lowest speed before it rises again by more than riseFraction of the peak.
   std::size_t iMin = iMax;
+  bool dropped = false;
   for (std::size_t i = iMax; i < speed.size(); ++i) {
+    dropped = dropped || speed[i] < (1.0 - dropFraction) * r.vMax;
     if (speed[i] < speed[iMin]) iMin = i;
-    if (speed[i] - speed[iMin] > riseFraction * r.vMax) {
+    if (dropped && speed[i] - speed[iMin] > riseFraction * r.vMax) {
       r.pullBack = true;
       break;
     }

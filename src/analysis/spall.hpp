@@ -14,11 +14,13 @@ struct SpallResult {
   bool pullBack = false;      // a minimum followed by a re-acceleration was found
 };
 
-// Speeds are magnitudes along the impact direction. The pull-back minimum is the lowest speed
-// after the peak before the speed rises again by more than `riseFraction` of the peak.
+// Speeds are along the direction of the interface's first motion. The pull-back minimum is the
+// first local minimum after the speed has dropped by `dropFraction` of the peak: the lowest speed
+// before it rises again by more than `riseFraction` of the peak.
 SpallResult spallFromInterfaceVelocity(const std::vector<double>& time,
                                        const std::vector<double>& speed, double zTarget,
-                                       double zWindow, double riseFraction = 0.02);
+                                       double zWindow, double riseFraction = 0.005,
+                                       double dropFraction = 0.1);
 
 // Longitudinal impedance rho0 sqrt(M / rho0) for constrained modulus M = K + 4G/3.
 double longitudinalImpedance(double rho0, double K, double G);

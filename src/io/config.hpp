@@ -32,6 +32,7 @@ struct BodyConfig {
   ShapeSpec shape;
   double resolution = 0;  // particle spacing, m
   Vec3 velocity = Vec3::Zero();
+  double internalEnergy = 0;  // initial specific internal energy, J/kg
   SourceLocation where;
 };
 
@@ -66,6 +67,7 @@ struct Config {
   std::vector<Material> materials;
   std::vector<BodyConfig> bodies;
   std::vector<BoundaryConfig> boundaries;
+  std::vector<std::pair<int, int>> bonded;  // body pairs that act as one continuum
   std::vector<GaugeConfig> gauges;
   double outputEvery = 0;  // s; 0: first and last frame only
   std::vector<std::string> fields;

@@ -112,7 +112,7 @@ Config readDeck(const std::string& path) {
   const YamlReader r(path);
   if (!root.IsMap()) throw InputError("a deck must be a map of keys", {path, 1, 1});
   r.allowKeys(root, {"problem", "description", "dimension", "end_time", "bodies", "boundaries",
-                     "gauges", "output", "checkpoint", "sph", "analysis"},
+                     "gauges", "output", "checkpoint", "sph", "analysis", "bonded"},
               "the deck");
   cfg.problem = root["problem"] ? r.text(root["problem"], "problem") : "unnamed";
   const YAML::Node dimNode = r.require(root, "dimension", "the deck");
@@ -132,7 +132,8 @@ Config readDeck(const std::string& path) {
     b.name = kv.first.as<std::string>();
     const YAML::Node n = kv.second;
     b.where = r.where(kv.first);
-    r.allowKeys(n, {"material", "method", "resolution", "box", "sphere", "cylinder", "velocity"},
+    r.allowKeys(n, {"material", "method", "resolution", "box", "sphere", "cylinder", "velocity",
+                    "internal_energy"},
                 "body '" + b.name + "'");
     const YAML::Node matNode = r.require(n, "material", "body '" + b.name + "'");
     const std::string key = matNode.IsScalar() ? matNode.Scalar() : YAML::Dump(matNode);
@@ -149,7 +150,22 @@ Config readDeck(const std::string& path) {
                               "resolution", Range::positive());
     b.shape = readShape(r, n, D, b.name);
     if (n["velocity"]) b.velocity = r.vector(n["velocity"], D, dim::velocity, "velocity");
+    b.internalEnergy =
+        r.quantity(n, "internal_energy", dim::specific_energy, Range::nonNegative(), 0.0);
     cfg.bodies.push_back(b);
+  }
+
+  if (const auto bl = root["bonded"]) {
+    if (!bl.IsSequence()) r.fail(bl, "bonded must be a list of body pairs, e.g. [[target, window]]");
+    for (const auto& pair : bl) {
+      if (!pair.IsSequence() || pair.size() != 2) r.fail(pair, "each bonded entry names two bodies");
+      int k[2];
+      for (int m = 0; m < 2; ++m) {
+        k[m] = cfg.bodyIndex(r.text(pair[m], "body"));
+        if (k[m] < 0) r.fail(pair[m], "unknown body '" + pair[m].Scalar() + "'");
+      }
+      cfg.bonded.emplace_back(k[0], k[1]);
+    }
   }
 
   if (const auto bs = root["boundaries"]) {
@@ -186,7 +202,7 @@ Config readDeck(const std::string& path) {
       GaugeConfig g;
       g.name = kv.first.as<std::string>();
       const YAML::Node n = kv.second;
-      r.allowKeys(n, {"type", "body", "between", "at", "component"}, "gauge '" + g.name + "'");
+      r.allowKeys(n, {"type", "body", "between", "at"}, "gauge '" + g.name + "'");
       const std::string type = r.text(r.require(n, "type", "gauge"), "gauge type");
       auto bodyRef = [&](const YAML::Node& b) {
         const int k = cfg.bodyIndex(r.text(b, "body"));

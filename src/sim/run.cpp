@@ -337,11 +337,16 @@ int runDim(const Config& cfg, const RunOptions& opt) {
   if (cfg.spall) {
     const auto& sc = *cfg.spall;
     std::vector<double> time, speed;
+    double sign = 1, peak = 0;
     for (const auto& g : rs.gauges) {
       if (g.config.name != sc.gauge) continue;
-      for (std::size_t r = 0; r < g.samples.size(); r += Gauge<Dim>::kColumns)
-        time.push_back(g.samples[r]), speed.push_back(std::abs(g.samples[r + 1 + sc.axis]));
+      for (std::size_t r = 0; r < g.samples.size(); r += Gauge<Dim>::kColumns) {
+        const double v = g.samples[r + 1 + sc.axis];
+        if (std::abs(v) > peak) peak = std::abs(v), sign = v < 0 ? -1 : 1;
+        time.push_back(g.samples[r]), speed.push_back(v);
+      }
     }
+    for (auto& v : speed) v *= sign;  // speeds along the direction of the first motion
     const auto& mt = cfg.materials[cfg.bodies[sc.target].material];
     const auto& mw = cfg.materials[cfg.bodies[sc.window].material];
     const double zt = longitudinalImpedance(mt.rho0, mt.bulkModulus(), mt.shearModulus());
@@ -350,7 +355,7 @@ int runDim(const Config& cfg, const RunOptions& opt) {
       const auto sp = spallFromInterfaceVelocity(time, speed, zt, zw);
       const auto [depth, damage] = spallPlane(p, sc.target, sc.axis);
       auto& js = j["spall"];
-      js = {{"v_max_m_per_s", sp.vMax}, {"t_max_s", sp.tMax}, {"v_min_m_per_s", sp.vMin},
+      js = {{"sign", sign}, {"v_max_m_per_s", sp.vMax}, {"t_max_s", sp.tMax}, {"v_min_m_per_s", sp.vMin},
             {"t_min_s", sp.tMin}, {"pull_back_found", sp.pullBack},
             {"spall_strength_Pa", sp.strength}, {"impedance_target", zt}, {"impedance_window", zw},
             {"spall_plane_above_rear_face_m", depth}, {"spall_plane_mean_damage", damage}};

@@ -33,7 +33,8 @@ sph::Solver<Dim> buildSolver(const Config& cfg) {
                            std::to_string(b.resolution) + " m",
                        b.where);
     PointState s;
-    s.p = mat.pressure(mat.rho0, 0.0);
+    s.e = b.internalEnergy;
+    s.p = mat.pressure(mat.rho0, s.e);
     for (const auto& x : lattice.points)
       p.addReal(x, b.velocity.head<Dim>(), mat.rho0 * lattice.cellVolume, mat.rho0,
                 cfg.sph.hFactor * lattice.spacing, lattice.spacing, s, b.material,
@@ -49,6 +50,7 @@ sph::Solver<Dim> buildSolver(const Config& cfg) {
   }
   sph::Solver<Dim> solver(cfg.sph, cfg.materials, planes, names);
   solver.particles() = std::move(p);
+  for (const auto& [b1, b2] : cfg.bonded) solver.setBonded(b1, b2);
   return solver;
 }
 

@@ -43,7 +43,15 @@ Solver<Dim>::Solver(Options options, std::vector<Material> materials,
 }
 
 template <int Dim>
+void Solver<Dim>::resetBonding() {
+  nBodies_ = static_cast<int>(bodyNames_.size());
+  bonded_.assign(static_cast<std::size_t>(nBodies_ * nBodies_), 0);
+  for (int b = 0; b < nBodies_; ++b) bonded_[b * nBodies_ + b] = 1;
+}
+
+template <int Dim>
 void Solver<Dim>::initialise() {
+  if (bonded_.empty()) resetBonding();
   p_.nReal = p_.id.size();
   p_.gradV.assign(p_.nReal, Mat<Dim>::Zero());
   p_.muMax.assign(p_.nReal, 0.0);
@@ -176,6 +184,7 @@ void Solver<Dim>::velocityGradients() {
     Vec<Dim> smooth = Vec<Dim>::Zero();
     for (std::size_t k = nl_.offset[i]; k < nl_.offset[i + 1]; ++k) {
       const std::uint32_t j = nl_.index[k];
+      if (!bonded(p_.body[i], p_.body[j])) continue;
       const Vec<Dim> xij = p_.x[i] - p_.x[j];
       const double r = xij.norm();
       const double hij = 0.5 * (p_.h[i] + p_.h[j]);
@@ -240,6 +249,21 @@ void Solver<Dim>::forces() {
   for (std::size_t i = 0; i < total; ++i)
     sigmaRho2_[i] = p_.state[i].sigma().template topLeftCorner<Dim, Dim>() /
                     (p_.rho[i] * p_.rho[i]);
+  if (anyContact()) {
+    compressiveRho2_.resize(total);
+    const auto all = static_cast<std::int64_t>(total);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < all; ++i) {
+      Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig;
+      if constexpr (Dim == 1)
+        eig.compute(sigmaRho2_[i]);
+      else
+        eig.computeDirect(sigmaRho2_[i]);
+      const Vec<Dim> negative = eig.eigenvalues().cwiseMin(0.0);
+      compressiveRho2_[i] =
+          eig.eigenvectors() * negative.asDiagonal() * eig.eigenvectors().transpose();
+    }
+  }
   const auto n = static_cast<std::int64_t>(p_.nReal);
   const double alpha = options_.alpha, beta = options_.beta;
   const bool useR = options_.artificialStress > 0;
@@ -257,6 +281,9 @@ void Solver<Dim>::forces() {
       const Vec<Dim> gradW = (kernel_.derivative(r, hij) / r) * xij;
       const Vec<Dim> vij = p_.v[i] - p_.v[j];
       Mat<Dim> A = sigmaRho2_[i] + sigmaRho2_[j];
+      const bool contact = !bonded(p_.body[i], p_.body[j]);
+      // Bodies in contact exchange only the compressive part of their stress: no tension.
+      if (contact) A = compressiveRho2_[i] + compressiveRho2_[j];
       const double vx = vij.dot(xij);
       if (vx < 0) {
         const double mu = hij * vx / (r * r + 0.01 * hij * hij);
@@ -265,7 +292,7 @@ void Solver<Dim>::forces() {
         A.diagonal().array() -= (-alpha * cbar * mu + beta * mu * mu) / rhobar;
         muMax = std::max(muMax, -mu);
       }
-      if (useR) {
+      if (useR && !contact) {
         const double spacing = hij / options_.hFactor;
         const double f = kernel_.value(r, hij) / kernel_.value(spacing, hij);
         A += std::pow(f, nExp) * (p_.R[i] + p_.R[j]);

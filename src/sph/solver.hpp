@@ -60,6 +60,14 @@ class Solver {
   const Kernel<Dim>& kernel() const { return kernel_; }
   const NeighbourList& neighbours() const { return nl_; }
 
+  // Bodies interact as one continuum only where bonded (a glued window); all other pairs of
+  // bodies meet in frictionless contact: they exchange compressive normal stress and no tension.
+  // Default: every body bonded only to itself.
+  void setBonded(int body1, int body2) {
+    if (bonded_.empty()) resetBonding();
+    bonded_[body1 * nBodies_ + body2] = bonded_[body2 * nBodies_ + body1] = 1;
+  }
+
   // Evaluates the rates at the initial state and the first time step.
   void initialise();
   // Advances one step of size dt().
@@ -76,6 +84,13 @@ class Solver {
   const PhaseTimes& phaseTimes() const { return times_; }
 
  private:
+  void resetBonding();
+  bool bonded(int b1, int b2) const { return bonded_[b1 * nBodies_ + b2] != 0; }
+  bool anyContact() const {
+    for (auto b : bonded_)
+      if (!b) return true;
+    return false;
+  }
   void sortParticles();
   void buildGhosts();
   void refreshGhosts();
@@ -98,7 +113,10 @@ class Solver {
   std::vector<std::uint32_t> ghostSource_;
   std::vector<std::int8_t> ghostPlane_;
   std::vector<double> radius_;
-  std::vector<Mat<Dim>> sigmaRho2_;  // sigma / rho^2 per particle (forces)
+  std::vector<std::uint8_t> bonded_;  // nBodies_ x nBodies_
+  int nBodies_ = 0;
+  std::vector<Mat<Dim>> sigmaRho2_;        // sigma / rho^2 per particle (forces)
+  std::vector<Mat<Dim>> compressiveRho2_;  // its negative (compressive) part, for contact
   double time_ = 0, dt_ = 0;
   long steps_ = 0;
   PhaseTimes times_;
