@@ -42,6 +42,7 @@ enable_testing()
 file(GLOB SHATTER_TEST_SOURCES CONFIGURE_DEPENDS tests/unit/*.cpp tests/verification/*.cpp tests/validation/*.cpp)
 add_executable(shatter_tests ${SHATTER_TEST_SOURCES})
 target_link_libraries(shatter_tests PRIVATE shatter_lib GTest::gtest GTest::gtest_main)
+target_include_directories(shatter_tests PRIVATE tests)
 include(GoogleTest)
 gtest_discover_tests(shatter_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 

@@ -184,8 +184,13 @@ void Solver<Dim>::velocityGradients() {
     Vec<Dim> smooth = Vec<Dim>::Zero();
     for (std::size_t k = nl_.offset[i]; k < nl_.offset[i + 1]; ++k) {
       const std::uint32_t j = nl_.index[k];
-      if (!bonded(p_.body[i], p_.body[j])) continue;
       const Vec<Dim> xij = p_.x[i] - p_.x[j];
+      // A contact pair deforms the particle while it closes or carries compression; bodies that
+      // separate without compression between them do not stretch each other.
+      if (!bonded(p_.body[i], p_.body[j]) && (p_.v[i] - p_.v[j]).dot(xij) >= 0) {
+        const Mat<Dim> sum = (p_.state[i].sigma() + p_.state[j].sigma()).template topLeftCorner<Dim, Dim>();
+        if (xij.dot(sum * xij) >= 0) continue;
+      }
       const double r = xij.norm();
       const double hij = 0.5 * (p_.h[i] + p_.h[j]);
       if (r >= Kernel<Dim>::kSupport * hij || r == 0.0) continue;
