@@ -13,6 +13,7 @@ template <int Dim>
 struct Particles {
   // Per particle, real and ghost.
   std::vector<Vec<Dim>> x, v;
+  std::vector<Vec<Dim>> vStar;  // velocity predicted at the end of the step (energy, viscosity)
   std::vector<double> m, rho, h, cs;
   std::vector<PointState> state;
   std::vector<std::int32_t> material, body;
@@ -30,7 +31,7 @@ struct Particles {
   // Applies f to each per-particle field that is carried by real and ghost particles.
   template <class F>
   void forEachSharedField(F&& f) {
-    f(x), f(v), f(m), f(rho), f(h), f(cs), f(state), f(material), f(body);
+    f(x), f(v), f(vStar), f(m), f(rho), f(h), f(cs), f(state), f(material), f(body);
   }
   // Applies f to each field that only real particles carry and that persists between steps.
   template <class F>
@@ -46,7 +47,7 @@ struct Particles {
   void addReal(const Vec<Dim>& pos, const Vec<Dim>& vel, double mass, double density,
                double smoothing, double dx, const PointState& s, int mat, int bod,
                std::int64_t globalId) {
-    x.push_back(pos), v.push_back(vel), m.push_back(mass), rho.push_back(density);
+    x.push_back(pos), v.push_back(vel), vStar.push_back(vel), m.push_back(mass), rho.push_back(density);
     h.push_back(smoothing), cs.push_back(0.0), state.push_back(s), material.push_back(mat);
     body.push_back(bod), id.push_back(globalId), a.push_back(Vec<Dim>::Zero());
     xsph.push_back(Vec<Dim>::Zero()), de.push_back(0.0), spacing.push_back(dx);

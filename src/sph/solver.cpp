@@ -70,6 +70,9 @@ void Solver<Dim>::step() {
     p_.v[i] += 0.5 * dt * p_.a[i];
     p_.x[i] += dt * (p_.v[i] + p_.xsph[i]);
     p_.state[i].e += 0.5 * dt * p_.de[i];
+    // Work and viscosity use the velocity predicted at the end of the step: the energy change
+    // then matches the kinetic one to O(dt^2) per step without drift (telescoping error).
+    p_.vStar[i] = p_.v[i] + 0.5 * dt * p_.a[i];
   }
   times_.integration += since(t0);
   evaluate(dt);
@@ -122,12 +125,14 @@ void Solver<Dim>::buildGhosts() {
       if (dist < 0 || dist >= Kernel<Dim>::kSupport * kSearchSkin * p_.h[i]) continue;
       Vec<Dim> xg = p_.x[i];
       xg[plane.axis] = plane.position - (p_.x[i][plane.axis] - plane.position);
-      Vec<Dim> vg = p_.v[i];
-      if (plane.noSlip)
-        vg = -vg;
-      else
+      Vec<Dim> vg = p_.v[i], vsg = p_.vStar[i];
+      if (plane.noSlip) {
+        vg = -vg, vsg = -vsg;
+      } else {
         vg[plane.axis] = -vg[plane.axis];
-      p_.x.push_back(xg), p_.v.push_back(vg), p_.m.push_back(p_.m[i]);
+        vsg[plane.axis] = -vsg[plane.axis];
+      }
+      p_.x.push_back(xg), p_.v.push_back(vg), p_.vStar.push_back(vsg), p_.m.push_back(p_.m[i]);
       p_.rho.push_back(p_.rho[i]), p_.h.push_back(p_.h[i]), p_.cs.push_back(p_.cs[i]);
       PointState s = p_.state[i];
       s.S = reflect(s.S, plane.axis);
@@ -284,7 +289,7 @@ void Solver<Dim>::forces() {
       const double hij = 0.5 * (p_.h[i] + p_.h[j]);
       if (r >= Kernel<Dim>::kSupport * hij || r == 0.0) continue;
       const Vec<Dim> gradW = (kernel_.derivative(r, hij) / r) * xij;
-      const Vec<Dim> vij = p_.v[i] - p_.v[j];
+      const Vec<Dim> vij = p_.vStar[i] - p_.vStar[j];
       Mat<Dim> A = sigmaRho2_[i] + sigmaRho2_[j];
       const bool contact = !bonded(p_.body[i], p_.body[j]);
       // Bodies in contact exchange only the compressive part of their stress: no tension.
