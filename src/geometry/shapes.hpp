@@ -18,12 +18,16 @@ struct Box {
   Vec<Dim> upper() const { return hi; }
 };
 
-// A ball (interval in 1D, disc in 2D).
+// A ball (interval in 1D, disc in 2D), hollow inside innerRadius (a shell, or a ring in 2D).
 template <int Dim>
 struct Sphere {
   Vec<Dim> center;
   double radius = 0;
-  bool contains(const Vec<Dim>& p) const { return (p - center).norm() < radius; }
+  double innerRadius = 0;
+  bool contains(const Vec<Dim>& p) const {
+    const double r = (p - center).norm();
+    return r < radius && r >= innerRadius;
+  }
   Vec<Dim> lower() const { return center.array() - radius; }
   Vec<Dim> upper() const { return center.array() + radius; }
 };

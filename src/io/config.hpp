@@ -19,6 +19,7 @@ struct BoxSpec {
 struct SphereSpec {
   Vec3 center = Vec3::Zero();
   double radius = 0;
+  double innerRadius = 0;  // > 0: a hollow shell (a ring in 2D)
 };
 struct CylinderSpec {
   Vec3 base = Vec3::Zero(), axis = Vec3::UnitZ();

@@ -31,10 +31,11 @@ ShapeSpec readShape(const YamlReader& r, const YAML::Node& body, int dimension,
     shape = b, ++found;
   }
   if (const auto n = body["sphere"]) {
-    r.allowKeys(n, {"center", "radius"}, "sphere");
+    r.allowKeys(n, {"center", "radius", "inner_radius"}, "sphere");
     SphereSpec s;
     s.center = r.vector(r.require(n, "center", "sphere"), dimension, dim::length, "sphere center");
     s.radius = r.quantity(r.require(n, "radius", "sphere"), dim::length, "radius", Range::positive());
+    s.innerRadius = r.quantity(n, "inner_radius", dim::length, Range{0.0, s.radius, false, true}, 0.0);
     shape = s, ++found;
   }
   if (const auto n = body["cylinder"]) {

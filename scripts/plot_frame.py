@@ -1,0 +1,61 @@
+#!/usr/bin/python3
+"""Scatter plot of one particle frame (a .vtu written by shatter) coloured by a field.
+
+usage: plot_frame.py FRAME.vtu OUT.png [FIELD] [--component K]
+FIELD is a point-data array name (default: the first one); 2D and 3D frames are projected on
+the x-y plane.
+"""
+import re
+import sys
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+TYPES = {"Float32": np.float32, "Float64": np.float64, "Int64": np.int64, "UInt8": np.uint8}
+
+
+def read_vtu(path):
+    raw = open(path, "rb").read()
+    start = raw.index(b"<AppendedData")
+    base = raw.index(b"_", start) + 1
+    header = raw[:start].decode()
+    arrays = {}
+    for m in re.finditer(r'<DataArray type="(\w+)" Name="([^"]+)" NumberOfComponents="(\d+)"'
+                         r' format="appended" offset="(\d+)"', header):
+        kind, name, comps, off = m.group(1), m.group(2), int(m.group(3)), int(m.group(4))
+        pos = base + off
+        nbytes = int(np.frombuffer(raw[pos:pos + 8], dtype=np.uint64)[0])
+        data = np.frombuffer(raw[pos + 8:pos + 8 + nbytes], dtype=TYPES[kind])
+        arrays[name] = data.reshape(-1, comps) if comps > 1 else data
+    return arrays
+
+
+def main(argv):
+    if len(argv) < 3:
+        print(__doc__)
+        return 2
+    arrays = read_vtu(argv[1])
+    fields = [k for k in arrays if k not in ("Points", "connectivity", "offsets", "types")]
+    field = argv[3] if len(argv) > 3 and not argv[3].startswith("--") else fields[0]
+    values = arrays[field]
+    if values.ndim > 1:
+        comp = int(argv[argv.index("--component") + 1]) if "--component" in argv else None
+        values = values[:, comp] if comp is not None else np.linalg.norm(values, axis=1)
+    pts = arrays["Points"]
+    fig, ax = plt.subplots(figsize=(7, 5))
+    sc = ax.scatter(pts[:, 0] * 1e3, pts[:, 1] * 1e3, c=values, s=2, cmap="viridis", linewidths=0)
+    fig.colorbar(sc, ax=ax, label=field)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.set_title(argv[1].split("/")[-1])
+    fig.tight_layout()
+    fig.savefig(argv[2], dpi=120)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
