@@ -1,8 +1,9 @@
 // Tensile failure by maximum principal stress with linear crack softening regularised by the
 // fracture energy (Clegg & Hayhurst 1999, as used with AUTODYN in seed 000 section 7.2.2.2).
 //
-// A smeared crack opens normal to the maximum principal direction n. Its opening strain eps_o
-// removes volume from the solid (the EOS sees rho_solid = rho (1 + eps_o)) and deviatoric strain
+// A smeared crack opens normal to the maximum principal direction n at initiation; the normal is
+// then kept (rotating with the material spin). Its opening strain eps_o (logarithmic) removes
+// volume from the solid (the EOS sees rho_solid = rho exp(eps_o)) and deviatoric strain
 // eps_o dev(n n). The normal stress it can carry falls linearly with the largest opening reached,
 // sigma_allow = sigma_t (1 - eps_max_reached / eps_f), with eps_f = 2 G_f / (sigma_t h) so that the
 // energy dissipated per unit crack area is G_f for cell size h. Damage D = eps_max_reached / eps_f.
@@ -17,6 +18,7 @@ namespace shatter {
 // History slots used by the crack model.
 inline constexpr int kCrackOpening = 0;     // current crack opening strain eps_o
 inline constexpr int kCrackMaxOpening = 1;  // largest opening reached
+inline constexpr int kCrackNormal = 2;      // slots 2..4: unit crack normal (zero before initiation)
 
 struct NoFailure {};
 

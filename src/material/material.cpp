@@ -22,19 +22,28 @@ void applyCrack(const CrackSoftening& crack, const Material& mat, const PointKin
   double& eps_o = s.history[kCrackOpening];
   double& eps_m = s.history[kCrackMaxOpening];
 
-  Eigen::SelfAdjointEigenSolver<Mat3> eig;
-  eig.computeDirect(s.sigma());
-  const double sigma1 = eig.eigenvalues()(2);  // ascending order: the largest is last
-  const Vec3 n = eig.eigenvectors().col(2);
+  Vec3 n(s.history[kCrackNormal], s.history[kCrackNormal + 1], s.history[kCrackNormal + 2]);
+  double sigmaN = 0;
+  if (n.squaredNorm() == 0) {  // not yet initiated: test the maximum principal stress
+    Eigen::SelfAdjointEigenSolver<Mat3> eig;
+    eig.computeDirect(s.sigma());
+    sigmaN = eig.eigenvalues()(2);  // ascending order: the largest is last
+    if (sigmaN <= crack.sigma_t) return;
+    n = eig.eigenvectors().col(2);
+  } else {
+    n = (n + k.dt * (k.W * n)).normalized();  // the normal turns with the material
+    sigmaN = n.dot(s.sigma() * n);
+  }
+  for (int d = 0; d < 3; ++d) s.history[kCrackNormal + d] = n[d];
 
-  double delta = crack.openingIncrement(sigma1, M, eps_o, eps_m, eps_f);
-  if (delta == 0.0 && eps_o > 0.0 && sigma1 < 0.0) delta = std::max(sigma1 / M, -eps_o);
+  double delta = crack.openingIncrement(sigmaN, M, eps_o, eps_m, eps_f);
+  if (delta == 0.0 && eps_o > 0.0 && sigmaN < 0.0) delta = std::max(sigmaN / M, -eps_o);
   if (delta == 0.0) return;
 
   s.S -= 2.0 * G * delta * deviator(n * n.transpose());
   eps_o = std::max(0.0, eps_o + delta);
   eps_m = std::max(eps_m, eps_o);
-  s.p = evaluateEos(mat.eos, k.rho * (1.0 + eps_o), s.e).p;
+  s.p = evaluateEos(mat.eos, k.rho * std::exp(eps_o), s.e).p;
   s.damage = std::min(1.0, eps_m / eps_f);
 }
 
@@ -42,7 +51,7 @@ void applyCrack(const CrackSoftening& crack, const Material& mat, const PointKin
 
 void Material::update(const PointKinematics& k, PointState& s) const {
   std::visit([&](const auto& m) { m.update(k, s); }, strength);
-  s.p = evaluateEos(eos, k.rho * (1.0 + s.history[kCrackOpening]), s.e).p;
+  s.p = evaluateEos(eos, k.rho * std::exp(s.history[kCrackOpening]), s.e).p;
   if (const auto* crack = std::get_if<CrackSoftening>(&failure)) applyCrack(*crack, *this, k, s);
 }
 
