@@ -45,7 +45,10 @@ def main(argv):
         comp = int(argv[argv.index("--component") + 1]) if "--component" in argv else None
         values = values[:, comp] if comp is not None else np.linalg.norm(values, axis=1)
     pts = arrays["Points"]
-    fig, ax = plt.subplots(figsize=(7, 5))
+    span = np.ptp(pts[:, :2], axis=0) + 1e-30
+    aspect = span[0] / span[1]
+    size = (min(9.0, max(3.0, 6.0 * aspect) + 1.8), 6.0) if aspect < 1 else (9.0, min(6.0, max(3.0, 7.0 / aspect) + 0.8))
+    fig, ax = plt.subplots(figsize=size)
     sc = ax.scatter(pts[:, 0] * 1e3, pts[:, 1] * 1e3, c=values, s=2, cmap="viridis", linewidths=0)
     fig.colorbar(sc, ax=ax, label=field)
     ax.set_aspect("equal")
