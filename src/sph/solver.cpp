@@ -365,6 +365,19 @@ Totals Solver<Dim>::totals() const {
   return t;
 }
 
+template <int Dim>
+std::size_t Solver<Dim>::memoryBytes() const {
+  std::size_t bytes = 0;
+  auto add = [&](const auto& v) { bytes += v.capacity() * sizeof(v[0]); };
+  auto& p = const_cast<Particles<Dim>&>(p_);
+  p.forEachSharedField(add);
+  p.forEachRealField(add);
+  add(p_.R), add(p_.gradV), add(p_.muMax);
+  add(nl_.offset), add(nl_.index), add(radius_), add(sigmaRho2_), add(compressiveRho2_);
+  add(ghostSource_), add(ghostPlane_);
+  return bytes;
+}
+
 template class Solver<1>;
 template class Solver<2>;
 template class Solver<3>;

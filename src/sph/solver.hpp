@@ -82,6 +82,8 @@ class Solver {
   void limitStep(double maxDt) { dt_ = std::min(dt_, maxDt); }
   Totals totals() const;
   const PhaseTimes& phaseTimes() const { return times_; }
+  // Bytes held by the particle arrays, neighbour lists and scratch arrays.
+  std::size_t memoryBytes() const;
 
  private:
   void resetBonding();
