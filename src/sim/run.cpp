@@ -56,6 +56,7 @@ void writeState(const std::string& path, const Config& cfg, const sph::Solver<Di
     binary::putString(out, cfg.deckHash());
     binary::put<int>(out, Dim);
     binary::put(out, solver.time()), binary::put(out, solver.dt()), binary::put(out, solver.steps());
+    binary::put(out, solver.lastSortStep());
     binary::put(out, rs.nextOutput), binary::put(out, rs.initialEnergy);
     binary::put(out, rs.initialMomentum), binary::put(out, rs.momentumScale);
     binary::putVector(out, rs.energy, rs.energy.size());
@@ -88,8 +89,8 @@ void readState(const std::string& path, const Config& cfg, sph::Solver<Dim>& sol
   int dim = 0;
   binary::get(in, dim);
   double time = 0, dt = 0;
-  long steps = 0;
-  binary::get(in, time), binary::get(in, dt), binary::get(in, steps);
+  long steps = 0, lastSort = 0;
+  binary::get(in, time), binary::get(in, dt), binary::get(in, steps), binary::get(in, lastSort);
   binary::get(in, rs.nextOutput), binary::get(in, rs.initialEnergy);
   binary::get(in, rs.initialMomentum), binary::get(in, rs.momentumScale);
   binary::getVector(in, rs.energy);
@@ -102,7 +103,7 @@ void readState(const std::string& path, const Config& cfg, sph::Solver<Dim>& sol
   p.forEachSharedField([&](auto& f) { binary::getVector(in, f); });
   p.forEachRealField([&](auto& f) { binary::getVector(in, f); });
   p.nReal = p.id.size();
-  solver.restoreClock(time, dt, steps);
+  solver.restoreClock(time, dt, steps, lastSort);
 }
 
 void writeCsv(const std::string& path, const std::string& header, const std::vector<double>& rows,

@@ -1,7 +1,5 @@
 #include "sph/neighbours.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -87,52 +85,44 @@ void CellList<Dim>::build(const std::vector<Vec<Dim>>& x, const std::vector<doub
     for (std::size_t i = 0; i < n; ++i) cellParticles_[fill[particleCell_[i]]++] = i;
   }
 
-  const int nThreads = omp_get_max_threads();
-  threadIndex_.resize(static_cast<std::size_t>(nThreads));
+  // Two passes over the same candidates, counting then filling: the list is written in place
+  // with no per-thread copies, and each particle's neighbours keep the cell traversal order.
   out.offset.assign(nQuery + 1, 0);
-  std::vector<std::size_t> threadBegin(static_cast<std::size_t>(nThreads) + 1, 0);
-
-#pragma omp parallel num_threads(nThreads)
-  {
-    const int t = omp_get_thread_num();
-    const int nt = omp_get_num_threads();
-    const std::size_t begin = nQuery * static_cast<std::size_t>(t) / nt;
-    const std::size_t end = nQuery * static_cast<std::size_t>(t + 1) / nt;
-    auto& local = threadIndex_[static_cast<std::size_t>(t)];
-    local.clear();
-    for (std::size_t i = begin; i < end; ++i) {
-      const auto c = g.coords(x[i]);
-      std::array<std::int64_t, Dim> lo, hi, k;
-      for (int d = 0; d < Dim; ++d) {
-        lo[d] = std::max<std::int64_t>(c[d] - 1, 0);
-        hi[d] = std::min<std::int64_t>(c[d] + 1, g.n[d] - 1);
-        k[d] = lo[d];
-      }
-      const std::size_t before = local.size();
-      for (;;) {
-        const auto cell = static_cast<std::size_t>(g.flat(k));
-        for (std::uint32_t s = cellStart_[cell]; s < cellStart_[cell + 1]; ++s) {
-          const std::uint32_t j = cellParticles_[s];
-          if (j == i) continue;
-          const double reach = radius[i] + radius[j];
-          if ((x[i] - x[j]).squaredNorm() < reach * reach) local.push_back(j);
-        }
-        int d = 0;
-        while (d < Dim && ++k[d] > hi[d]) k[d] = lo[d], ++d;
-        if (d == Dim) break;
-      }
-      out.offset[i + 1] = local.size() - before;
+  auto visit = [&](std::size_t i, auto&& onNeighbour) {
+    const auto c = g.coords(x[i]);
+    std::array<std::int64_t, Dim> lo, hi, k;
+    for (int d = 0; d < Dim; ++d) {
+      lo[d] = std::max<std::int64_t>(c[d] - 1, 0);
+      hi[d] = std::min<std::int64_t>(c[d] + 1, g.n[d] - 1);
+      k[d] = lo[d];
     }
-    threadBegin[static_cast<std::size_t>(t) + 1] = local.size();
-#pragma omp barrier
-#pragma omp single
-    {
-      std::partial_sum(threadBegin.begin(), threadBegin.end(), threadBegin.begin());
-      std::partial_sum(out.offset.begin(), out.offset.end(), out.offset.begin());
-      out.index.resize(threadBegin.back());
+    for (;;) {
+      const auto cell = static_cast<std::size_t>(g.flat(k));
+      for (std::uint32_t s = cellStart_[cell]; s < cellStart_[cell + 1]; ++s) {
+        const std::uint32_t j = cellParticles_[s];
+        if (j == i) continue;
+        const double reach = radius[i] + radius[j];
+        if ((x[i] - x[j]).squaredNorm() < reach * reach) onNeighbour(j);
+      }
+      int d = 0;
+      while (d < Dim && ++k[d] > hi[d]) k[d] = lo[d], ++d;
+      if (d == Dim) break;
     }
-    std::copy(local.begin(), local.end(),
-              out.index.begin() + static_cast<std::ptrdiff_t>(threadBegin[t]));
+  };
+  const auto nq = static_cast<std::int64_t>(nQuery);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < nq; ++i) {
+    std::size_t count = 0;
+    visit(static_cast<std::size_t>(i), [&](std::uint32_t) { ++count; });
+    out.offset[i + 1] = count;
+  }
+  std::partial_sum(out.offset.begin(), out.offset.end(), out.offset.begin());
+  out.index.resize(out.offset.back());
+  out.index.shrink_to_fit();
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < nq; ++i) {
+    std::size_t slot = out.offset[i];
+    visit(static_cast<std::size_t>(i), [&](std::uint32_t j) { out.index[slot++] = j; });
   }
 }
 

@@ -28,10 +28,14 @@ class CellList {
   static std::vector<std::uint32_t> mortonOrder(const std::vector<Vec<Dim>>& x, std::size_t n,
                                                 double cell);
 
+  std::size_t memoryBytes() const {
+    return (cellStart_.capacity() + cellParticles_.capacity() + particleCell_.capacity()) *
+           sizeof(std::uint32_t);
+  }
+
  private:
   std::vector<std::uint32_t> cellStart_, cellParticles_;
   std::vector<std::uint32_t> particleCell_;
-  std::vector<std::vector<std::uint32_t>> threadIndex_;
 };
 
 }  // namespace shatter::sph

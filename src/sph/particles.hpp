@@ -22,6 +22,8 @@ struct Particles {
   std::vector<std::int64_t> id;
   std::vector<Vec<Dim>> a, xsph;
   std::vector<double> de, spacing;  // energy rate; initial lattice spacing (cell size), m
+  std::vector<Vec<Dim>> xBuild;     // position when the neighbour lists were last built
+  std::vector<double> hBuild;       // smoothing length then
   std::vector<Mat<Dim>> gradV;
   std::vector<double> muMax;        // largest viscosity mu over neighbours (time step)
 
@@ -36,7 +38,7 @@ struct Particles {
   // Applies f to each field that only real particles carry and that persists between steps.
   template <class F>
   void forEachRealField(F&& f) {
-    f(id), f(a), f(xsph), f(de), f(spacing);
+    f(id), f(a), f(xsph), f(de), f(spacing), f(xBuild), f(hBuild);
   }
 
   void resizeGhosts(std::size_t total) {
@@ -51,6 +53,7 @@ struct Particles {
     h.push_back(smoothing), cs.push_back(0.0), state.push_back(s), material.push_back(mat);
     body.push_back(bod), id.push_back(globalId), a.push_back(Vec<Dim>::Zero());
     xsph.push_back(Vec<Dim>::Zero()), de.push_back(0.0), spacing.push_back(dx);
+    xBuild.push_back(pos), hBuild.push_back(smoothing);
     nReal = x.size();
   }
 };

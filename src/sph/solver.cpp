@@ -27,8 +27,9 @@ Mat3 reflect(Mat3 S, int axis) {
   return S;
 }
 
-// 10 %: room for h to grow within a step without losing neighbours.
-constexpr double kSearchSkin = 1.1;
+// Verlet skin: lists hold pairs within 1.12 x the support, so they stay complete while particles
+// move and h grows by part of that margin; they are rebuilt when the margin is used up.
+constexpr double kSearchSkin = 1.12;
 
 }  // namespace
 
@@ -61,7 +62,6 @@ void Solver<Dim>::initialise() {
 
 template <int Dim>
 void Solver<Dim>::step() {
-  if (options_.sortEvery > 0 && steps_ % options_.sortEvery == 0) sortParticles();
   const double dt = dt_;
   auto t0 = Clock::now();
   const auto n = static_cast<std::int64_t>(p_.nReal);
@@ -149,19 +149,88 @@ void Solver<Dim>::refreshGhosts() {
   for (std::size_t g = 0; g < ghostSource_.size(); ++g) {
     const std::size_t i = p_.nReal + g, src = ghostSource_[g];
     p_.rho[i] = p_.rho[src], p_.h[i] = p_.h[src], p_.cs[i] = p_.cs[src];
+    p_.m[i] = p_.m[src], p_.material[i] = p_.material[src], p_.body[i] = p_.body[src];
     p_.state[i] = p_.state[src];
     p_.state[i].S = reflect(p_.state[src].S, planes_[ghostPlane_[g]].axis);
   }
 }
 
 template <int Dim>
-void Solver<Dim>::evaluate(double dt) {
-  auto t0 = Clock::now();
+bool Solver<Dim>::needsRebuild() const {
+  if (nl_.offset.size() != p_.nReal + 1) return true;
+  const auto n = static_cast<std::int64_t>(p_.nReal);
+  double move2 = 0, growth = 0, hMin = std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) reduction(max : move2, growth) reduction(min : hMin)
+  for (std::int64_t i = 0; i < n; ++i) {
+    move2 = std::max(move2, (p_.x[i] - p_.xBuild[i]).squaredNorm());
+    growth = std::max(growth, p_.h[i] / p_.hBuild[i]);
+    hMin = std::min(hMin, p_.hBuild[i]);
+  }
+  // Half the skin for motion (two particles closing), half for growth of h.
+  const double margin = 0.5 * (kSearchSkin - 1.0);
+  return 2.0 * std::sqrt(move2) > margin * Kernel<Dim>::kSupport * hMin || growth > 1.0 + margin;
+}
+
+template <int Dim>
+void Solver<Dim>::rebuildNeighbours() {
+  if (options_.sortEvery > 0 && (lastSort_ < 0 || steps_ - lastSort_ >= options_.sortEvery)) {
+    sortParticles();
+    lastSort_ = steps_;
+  }
+  p_.xBuild.assign(p_.x.begin(), p_.x.begin() + static_cast<std::ptrdiff_t>(p_.nReal));
+  p_.hBuild.assign(p_.h.begin(), p_.h.begin() + static_cast<std::ptrdiff_t>(p_.nReal));
   buildGhosts();
   radius_.resize(p_.size());
   for (std::size_t i = 0; i < p_.size(); ++i)
     radius_[i] = 0.5 * Kernel<Dim>::kSupport * kSearchSkin * p_.h[i];
   cells_.build(p_.x, radius_, p_.nReal, nl_);
+}
+
+template <int Dim>
+void Solver<Dim>::restoreClock(double time, double dt, long steps, long lastSort) {
+  time_ = time, dt_ = dt, steps_ = steps, lastSort_ = lastSort;
+  p_.gradV.assign(p_.nReal, Mat<Dim>::Zero());
+  p_.muMax.assign(p_.nReal, 0.0);
+  // The lists depend only on the build positions and smoothing lengths: rebuild them from those.
+  const auto x = p_.x;
+  const auto h = p_.h;
+  std::copy(p_.xBuild.begin(), p_.xBuild.end(), p_.x.begin());
+  std::copy(p_.hBuild.begin(), p_.hBuild.end(), p_.h.begin());
+  buildGhosts();
+  radius_.resize(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    radius_[i] = 0.5 * Kernel<Dim>::kSupport * kSearchSkin * p_.h[i];
+  cells_.build(p_.x, radius_, p_.nReal, nl_);
+  std::copy(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(p_.nReal), p_.x.begin());
+  std::copy(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(p_.nReal), p_.h.begin());
+  moveGhosts();
+  refreshGhosts();
+}
+
+template <int Dim>
+void Solver<Dim>::moveGhosts() {
+  for (std::size_t g = 0; g < ghostSource_.size(); ++g) {
+    const std::size_t i = p_.nReal + g, src = ghostSource_[g];
+    const auto& plane = planes_[ghostPlane_[g]];
+    p_.x[i] = p_.x[src];
+    p_.x[i][plane.axis] = 2.0 * plane.position - p_.x[src][plane.axis];
+    p_.v[i] = p_.v[src], p_.vStar[i] = p_.vStar[src];
+    if (plane.noSlip) {
+      p_.v[i] = -p_.v[i], p_.vStar[i] = -p_.vStar[i];
+    } else {
+      p_.v[i][plane.axis] = -p_.v[i][plane.axis];
+      p_.vStar[i][plane.axis] = -p_.vStar[i][plane.axis];
+    }
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::evaluate(double dt) {
+  auto t0 = Clock::now();
+  if (needsRebuild())
+    rebuildNeighbours();
+  else
+    moveGhosts();
   times_.neighbours += since(t0);
 
   t0 = Clock::now();
@@ -202,7 +271,7 @@ void Solver<Dim>::velocityGradients() {
       const Vec<Dim> gradW = (kernel_.derivative(r, hij) / r) * xij;
       const double Vj = p_.m[j] / p_.rho[j];
       grad += Vj * (p_.v[j] - p_.v[i]) * gradW.transpose();
-      moment -= Vj * xij * gradW.transpose();
+      if (options_.gradientCorrection) moment -= Vj * xij * gradW.transpose();
       if (xsph)
         smooth += (2.0 * p_.m[j] / (p_.rho[i] + p_.rho[j]) * kernel_.value(r, hij)) *
                   (p_.v[j] - p_.v[i]);
@@ -374,6 +443,7 @@ std::size_t Solver<Dim>::memoryBytes() const {
   p.forEachRealField(add);
   add(p_.R), add(p_.gradV), add(p_.muMax);
   add(nl_.offset), add(nl_.index), add(radius_), add(sigmaRho2_), add(compressiveRho2_);
+  bytes += cells_.memoryBytes();
   add(ghostSource_), add(ghostPlane_);
   return bytes;
 }

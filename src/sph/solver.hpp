@@ -76,8 +76,10 @@ class Solver {
   double time() const { return time_; }
   double dt() const { return dt_; }
   long steps() const { return steps_; }
-  // Restores the clock after reading a checkpoint (rates are part of the particle data).
-  void restoreClock(double time, double dt, long steps) { time_ = time, dt_ = dt, steps_ = steps; }
+  long lastSortStep() const { return lastSort_; }
+  // Restores the clock after reading a checkpoint (rates are part of the particle data) and
+  // rebuilds the neighbour lists exactly as they were built from the stored build positions.
+  void restoreClock(double time, double dt, long steps, long lastSort);
   // Shortens the next step, e.g. to land on the end time.
   void limitStep(double maxDt) { dt_ = std::min(dt_, maxDt); }
   Totals totals() const;
@@ -94,7 +96,10 @@ class Solver {
     return false;
   }
   void sortParticles();
+  bool needsRebuild() const;
+  void rebuildNeighbours();
   void buildGhosts();
+  void moveGhosts();
   void refreshGhosts();
   void evaluate(double dt);
   void velocityGradients();
@@ -121,6 +126,7 @@ class Solver {
   std::vector<Mat<Dim>> compressiveRho2_;  // its negative (compressive) part, for contact
   double time_ = 0, dt_ = 0;
   long steps_ = 0;
+  long lastSort_ = -1;  // step of the last space-filling-curve sort
   PhaseTimes times_;
 };
 
