@@ -46,6 +46,31 @@ struct Kernel {
     return norm(h) * t * t * t * t * (1.0 + 4.0 * u);
   }
 
+  // (1/r) dW/dr, so that grad_i W_ij = gradFactor(r, h) (x_i - x_j); finite at r = 0 and free of
+  // divisions by r except in the outer cubic-spline branch. invH = 1/h.
+  double gradFactor(double r, double invH) const {
+    const double q = r * invH;
+    if (q >= 2.0) return 0.0;
+    const double invH2 = invH * invH;
+    const double hd = Dim == 1 ? invH : (Dim == 2 ? invH2 : invH2 * invH);
+    if (type == KernelType::CubicSpline) {
+      constexpr double s = Dim == 1 ? 2.0 / 3.0
+                           : Dim == 2 ? 10.0 / (7.0 * std::numbers::pi)
+                                      : 1.0 / std::numbers::pi;
+      if (q < 1.0) return s * hd * invH2 * (-3.0 + 2.25 * q);
+      const double t = 2.0 - q;
+      return -0.75 * s * hd * invH2 * t * t / q;
+    }
+    constexpr double s = Dim == 1 ? 5.0 / 4.0
+                         : Dim == 2 ? 7.0 / std::numbers::pi
+                                    : 21.0 / (2.0 * std::numbers::pi);
+    constexpr double scale = Dim == 1 ? 2.0 : (Dim == 2 ? 4.0 : 8.0);
+    const double t = 1.0 - 0.5 * q;
+    // dW/dr = norm/(2h) * (-12 u t^2) [1D] or (-20 u t^3) [2D, 3D], u = q/2, r = q h
+    if constexpr (Dim == 1) return s / scale * hd * invH2 * (-3.0 * t * t);
+    return s / scale * hd * invH2 * (-5.0 * t * t * t);
+  }
+
   // dW/dr (negative inside the support).
   double derivative(double r, double h) const {
     const double q = r / h;

@@ -27,9 +27,9 @@ Mat3 reflect(Mat3 S, int axis) {
   return S;
 }
 
-// Verlet skin: lists hold pairs within 1.12 x the support, so they stay complete while particles
+// Verlet skin: lists hold pairs within 1.08 x the support, so they stay complete while particles
 // move and h grows by part of that margin; they are rebuilt when the margin is used up.
-constexpr double kSearchSkin = 1.12;
+constexpr double kSearchSkin = 1.08;
 
 }  // namespace
 
@@ -48,6 +48,7 @@ void Solver<Dim>::resetBonding() {
   nBodies_ = static_cast<int>(bodyNames_.size());
   bonded_.assign(static_cast<std::size_t>(nBodies_ * nBodies_), 0);
   for (int b = 0; b < nBodies_; ++b) bonded_[b * nBodies_ + b] = 1;
+  anyContact_ = nBodies_ > 1;
 }
 
 template <int Dim>
@@ -114,34 +115,36 @@ void Solver<Dim>::sortParticles() {
 
 template <int Dim>
 void Solver<Dim>::buildGhosts() {
-  p_.resizeGhosts(p_.nReal);
+  // First choose the ghosts (a ghost may itself be mirrored by a later plane, for corners), then
+  // size the arrays once, exactly, and fill them.
   ghostSource_.clear();
   ghostPlane_.clear();
+  std::vector<Vec<Dim>> ghostX;
   for (std::size_t k = 0; k < planes_.size(); ++k) {
     const auto& plane = planes_[k];
-    const std::size_t existing = p_.size();
+    const std::size_t existing = p_.nReal + ghostX.size();
     for (std::size_t i = 0; i < existing; ++i) {
-      const double dist = (p_.x[i][plane.axis] - plane.position) * plane.side;
-      if (dist < 0 || dist >= Kernel<Dim>::kSupport * kSearchSkin * p_.h[i]) continue;
-      Vec<Dim> xg = p_.x[i];
-      xg[plane.axis] = plane.position - (p_.x[i][plane.axis] - plane.position);
-      Vec<Dim> vg = p_.v[i], vsg = p_.vStar[i];
-      if (plane.noSlip) {
-        vg = -vg, vsg = -vsg;
-      } else {
-        vg[plane.axis] = -vg[plane.axis];
-        vsg[plane.axis] = -vsg[plane.axis];
-      }
-      p_.x.push_back(xg), p_.v.push_back(vg), p_.vStar.push_back(vsg), p_.m.push_back(p_.m[i]);
-      p_.rho.push_back(p_.rho[i]), p_.h.push_back(p_.h[i]), p_.cs.push_back(p_.cs[i]);
-      PointState s = p_.state[i];
-      s.S = reflect(s.S, plane.axis);
-      p_.state.push_back(s), p_.material.push_back(p_.material[i]);
-      p_.body.push_back(p_.body[i]);
+      const Vec<Dim> xi = i < p_.nReal ? p_.x[i] : ghostX[i - p_.nReal];
+      std::size_t root = i;
+      while (root >= p_.nReal) root = ghostSource_[root - p_.nReal];
+      const double dist = (xi[plane.axis] - plane.position) * plane.side;
+      if (dist < 0 || dist >= Kernel<Dim>::kSupport * kSearchSkin * p_.h[root]) continue;
+      Vec<Dim> xg = xi;
+      xg[plane.axis] = 2.0 * plane.position - xi[plane.axis];
+      ghostX.push_back(xg);
       ghostSource_.push_back(static_cast<std::uint32_t>(i));
       ghostPlane_.push_back(static_cast<std::int8_t>(k));
     }
   }
+  const std::size_t total = p_.nReal + ghostX.size();
+  p_.forEachSharedField([&](auto& field) {
+    field.resize(p_.nReal);
+    if (field.capacity() < total) field.reserve(total);
+    field.resize(total);
+  });
+  for (std::size_t g = 0; g < ghostX.size(); ++g) p_.x[p_.nReal + g] = ghostX[g];
+  moveGhosts();
+  refreshGhosts();
 }
 
 template <int Dim>
@@ -252,6 +255,11 @@ template <int Dim>
 void Solver<Dim>::velocityGradients() {
   const auto n = static_cast<std::int64_t>(p_.nReal);
   const bool xsph = options_.xsph > 0;
+  volume_.resize(p_.size());
+  const auto all = static_cast<std::int64_t>(p_.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < all; ++i) volume_[i] = p_.m[i] / p_.rho[i];
+  const bool anyContactPair = anyContact();
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     Mat<Dim> grad = Mat<Dim>::Zero(), moment = Mat<Dim>::Zero();
@@ -261,15 +269,16 @@ void Solver<Dim>::velocityGradients() {
       const Vec<Dim> xij = p_.x[i] - p_.x[j];
       // A contact pair deforms the particle while it closes or carries compression; bodies that
       // separate without compression between them do not stretch each other.
-      if (!bonded(p_.body[i], p_.body[j]) && (p_.v[i] - p_.v[j]).dot(xij) >= 0) {
+      if (anyContactPair && !bonded(p_.body[i], p_.body[j]) && (p_.v[i] - p_.v[j]).dot(xij) >= 0) {
         const Mat<Dim> sum = (p_.state[i].sigma() + p_.state[j].sigma()).template topLeftCorner<Dim, Dim>();
         if (xij.dot(sum * xij) >= 0) continue;
       }
-      const double r = xij.norm();
+      const double r2 = xij.squaredNorm();
       const double hij = 0.5 * (p_.h[i] + p_.h[j]);
-      if (r >= Kernel<Dim>::kSupport * hij || r == 0.0) continue;
-      const Vec<Dim> gradW = (kernel_.derivative(r, hij) / r) * xij;
-      const double Vj = p_.m[j] / p_.rho[j];
+      if (r2 >= Kernel<Dim>::kSupport * Kernel<Dim>::kSupport * hij * hij) continue;
+      const double r = std::sqrt(r2);
+      const Vec<Dim> gradW = kernel_.gradFactor(r, 1.0 / hij) * xij;
+      const double Vj = volume_[j];
       grad += Vj * (p_.v[j] - p_.v[i]) * gradW.transpose();
       if (options_.gradientCorrection) moment -= Vj * xij * gradW.transpose();
       if (xsph)
@@ -325,12 +334,14 @@ template <int Dim>
 void Solver<Dim>::forces() {
   const std::size_t total = p_.size();
   sigmaRho2_.resize(total);
-  for (std::size_t i = 0; i < total; ++i)
+  const auto all = static_cast<std::int64_t>(total);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < all; ++i)
     sigmaRho2_[i] = p_.state[i].sigma().template topLeftCorner<Dim, Dim>() /
                     (p_.rho[i] * p_.rho[i]);
-  if (anyContact()) {
+  const bool anyContactPair = anyContact();
+  if (anyContactPair) {
     compressiveRho2_.resize(total);
-    const auto all = static_cast<std::int64_t>(total);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < all; ++i) {
       Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig;
@@ -354,18 +365,19 @@ void Solver<Dim>::forces() {
     for (std::size_t k = nl_.offset[i]; k < nl_.offset[i + 1]; ++k) {
       const std::uint32_t j = nl_.index[k];
       const Vec<Dim> xij = p_.x[i] - p_.x[j];
-      const double r = xij.norm();
+      const double r2 = xij.squaredNorm();
       const double hij = 0.5 * (p_.h[i] + p_.h[j]);
-      if (r >= Kernel<Dim>::kSupport * hij || r == 0.0) continue;
-      const Vec<Dim> gradW = (kernel_.derivative(r, hij) / r) * xij;
+      if (r2 >= Kernel<Dim>::kSupport * Kernel<Dim>::kSupport * hij * hij) continue;
+      const double r = std::sqrt(r2);
+      const Vec<Dim> gradW = kernel_.gradFactor(r, 1.0 / hij) * xij;
       const Vec<Dim> vij = p_.vStar[i] - p_.vStar[j];
       Mat<Dim> A = sigmaRho2_[i] + sigmaRho2_[j];
-      const bool contact = !bonded(p_.body[i], p_.body[j]);
+      const bool contact = anyContactPair && !bonded(p_.body[i], p_.body[j]);
       // Bodies in contact exchange only the compressive part of their stress: no tension.
       if (contact) A = compressiveRho2_[i] + compressiveRho2_[j];
       const double vx = vij.dot(xij);
       if (vx < 0) {
-        const double mu = hij * vx / (r * r + 0.01 * hij * hij);
+        const double mu = hij * vx / (r2 + 0.01 * hij * hij);
         const double cbar = 0.5 * (p_.cs[i] + p_.cs[j]);
         const double rhobar = 0.5 * (p_.rho[i] + p_.rho[j]);
         A.diagonal().array() -= (-alpha * cbar * mu + beta * mu * mu) / rhobar;

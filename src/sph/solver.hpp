@@ -4,6 +4,7 @@
 // viscosity, Gray-Monaghan-Swift artificial stress, optional kernel-gradient correction and
 // XSPH, mirror-particle symmetry planes. Kick-drift-kick leapfrog in time.
 #pragma once
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,7 @@ class Solver {
   void setBonded(int body1, int body2) {
     if (bonded_.empty()) resetBonding();
     bonded_[body1 * nBodies_ + body2] = bonded_[body2 * nBodies_ + body1] = 1;
+    anyContact_ = std::find(bonded_.begin(), bonded_.end(), 0) != bonded_.end();
   }
 
   // Evaluates the rates at the initial state and the first time step.
@@ -90,11 +92,7 @@ class Solver {
  private:
   void resetBonding();
   bool bonded(int b1, int b2) const { return bonded_[b1 * nBodies_ + b2] != 0; }
-  bool anyContact() const {
-    for (auto b : bonded_)
-      if (!b) return true;
-    return false;
-  }
+  bool anyContact() const { return anyContact_; }
   void sortParticles();
   bool needsRebuild() const;
   void rebuildNeighbours();
@@ -120,8 +118,10 @@ class Solver {
   std::vector<std::uint32_t> ghostSource_;
   std::vector<std::int8_t> ghostPlane_;
   std::vector<double> radius_;
+  std::vector<double> volume_;  // m / rho per particle
   std::vector<std::uint8_t> bonded_;  // nBodies_ x nBodies_
   int nBodies_ = 0;
+  bool anyContact_ = false;  // some pair of bodies meets in contact
   std::vector<Mat<Dim>> sigmaRho2_;        // sigma / rho^2 per particle (forces)
   std::vector<Mat<Dim>> compressiveRho2_;  // its negative (compressive) part, for contact
   double time_ = 0, dt_ = 0;
