@@ -26,9 +26,14 @@ static void BM_NeighbourSearch3D(benchmark::State& state) {
   const double particles = static_cast<double>(points.size());
   state.counters["particles"] = particles;
   state.counters["neighbours"] = static_cast<double>(list.index.size()) / particles;
-  state.counters["ns_per_particle"] = benchmark::Counter(
-      particles * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_particle"] =
+      benchmark::Counter(particles * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                               benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_NeighbourSearch3D)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeighbourSearch3D)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -28,7 +28,9 @@ Config cubeDeck(int edge) {
       "    material: {density: 7850 kg/m^3, elastic: {young_modulus: 200 GPa, poisson_ratio: 0.29},"
       " eos: {type: linear}, strength: {type: von-mises, yield_stress: 350 MPa}}\n"
       "    resolution: 1 mm\n"
-      "    box: {min: [0, 0, 0.0005], max: [" + side + ", " + side + ", " + std::to_string(edge * dx + 0.0005) + "]}\n"
+      "    box: {min: [0, 0, 0.0005], max: [" +
+      side + ", " + side + ", " + std::to_string(edge * dx + 0.0005) +
+      "]}\n"
       "    velocity: [0, 0, -300 m/s]\n";
   const std::string path = "/tmp/shatter_bench_cube.yaml";
   std::FILE* f = std::fopen(path.c_str(), "w");
@@ -63,7 +65,8 @@ Result run(const Config& cfg, int threads, int steps) {
   r.material = (after.material - before.material) / steps;
   r.integration = (after.integration - before.integration) / steps;
   r.bytesPerParticle = static_cast<double>(solver.memoryBytes()) / static_cast<double>(p.nReal);
-  r.meanNeighbours = static_cast<double>(solver.neighbours().index.size()) / static_cast<double>(p.nReal);
+  r.meanNeighbours =
+      static_cast<double>(solver.neighbours().index.size()) / static_cast<double>(p.nReal);
   return r;
 }
 
@@ -76,14 +79,19 @@ int main(int argc, char** argv) {
   for (int threads : {1, 2}) {
     const Result r = run(cfg, threads, 50);
     results.push_back(r);
-    std::printf("%zu particles, %d thread(s): %.3g particle-steps/s (%.3g per thread); %.1f neighbours\n",
-                r.particles, r.threads, r.rate, r.rate / r.threads, r.meanNeighbours);
-    std::printf("  s/step: neighbours %.4f  forces %.4f  material %.4f  integration %.4f;  %.0f bytes/particle\n",
-                r.neighbours, r.forces, r.material, r.integration, r.bytesPerParticle);
+    std::printf(
+        "%zu particles, %d thread(s): %.3g particle-steps/s (%.3g per thread); %.1f neighbours\n",
+        r.particles, r.threads, r.rate, r.rate / r.threads, r.meanNeighbours);
+    std::printf(
+        "  s/step: neighbours %.4f  forces %.4f  material %.4f  integration %.4f;  %.0f "
+        "bytes/particle\n",
+        r.neighbours, r.forces, r.material, r.integration, r.bytesPerParticle);
   }
   std::printf("speed-up 2 threads / 1 thread: %.2f\n", results[1].rate / results[0].rate);
   for (const auto& r : results)
-    std::printf("{\"particles\": %zu, \"threads\": %d, \"particle_steps_per_s\": %.6g, \"bytes_per_particle\": %.0f}\n",
-                r.particles, r.threads, r.rate, r.bytesPerParticle);
+    std::printf(
+        "{\"particles\": %zu, \"threads\": %d, \"particle_steps_per_s\": %.6g, "
+        "\"bytes_per_particle\": %.0f}\n",
+        r.particles, r.threads, r.rate, r.bytesPerParticle);
   return 0;
 }

@@ -11,8 +11,7 @@ double longitudinalImpedance(double rho0, double K, double G) {
 
 SpallResult spallFromInterfaceVelocity(const std::vector<double>& time,
                                        const std::vector<double>& speed, double zTarget,
-                                       double zWindow, double riseFraction,
-                                       double dropFraction) {
+                                       double zWindow, double riseFraction, double dropFraction) {
   if (time.size() != speed.size() || time.empty())
     throw std::invalid_argument("spall analysis needs a non-empty velocity history");
   SpallResult r;

@@ -17,9 +17,11 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run a deck");
   run->add_option("deck", deck, "deck file (YAML)")->required();
   run->add_option("--out", outDir, "output folder (default runs/<problem>)");
-  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
   run->add_flag("--force", force, "replace an existing output folder");
-  run->add_option("--resume", resumeDir, "continue the run in this folder from its last checkpoint");
+  run->add_option("--resume", resumeDir,
+                  "continue the run in this folder from its last checkpoint");
   run->add_flag("--no-plots", noPlots, "skip the PNG plots");
 
   std::string checkDeck;

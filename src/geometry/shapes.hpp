@@ -71,8 +71,7 @@ Lattice<Dim> fillLattice(const Shape<Dim>& shape, double dx) {
   const Vec<Dim> lo = std::visit([](const auto& s) { return s.lower(); }, shape);
   const Vec<Dim> hi = std::visit([](const auto& s) { return s.upper(); }, shape);
   Eigen::Matrix<long, Dim, 1> n;
-  for (int d = 0; d < Dim; ++d)
-    n[d] = std::max(1L, std::lround((hi[d] - lo[d]) / dx));
+  for (int d = 0; d < Dim; ++d) n[d] = std::max(1L, std::lround((hi[d] - lo[d]) / dx));
   Lattice<Dim> out;
   out.cellVolume = 1.0;
   for (int d = 0; d < Dim; ++d) out.cellVolume *= (hi[d] - lo[d]) / static_cast<double>(n[d]);
@@ -81,9 +80,9 @@ Lattice<Dim> fillLattice(const Shape<Dim>& shape, double dx) {
   for (;;) {
     Vec<Dim> p;
     for (int d = 0; d < Dim; ++d)
-      p[d] = lo[d] + (static_cast<double>(k[d]) + 0.5) * (hi[d] - lo[d]) / static_cast<double>(n[d]);
-    if (std::visit([&](const auto& s) { return s.contains(p); }, shape))
-      out.points.push_back(p);
+      p[d] =
+          lo[d] + (static_cast<double>(k[d]) + 0.5) * (hi[d] - lo[d]) / static_cast<double>(n[d]);
+    if (std::visit([&](const auto& s) { return s.contains(p); }, shape)) out.points.push_back(p);
     int d = 0;
     while (d < Dim && ++k[d] >= n[d]) k[d] = 0, ++d;
     if (d == Dim) break;

@@ -56,7 +56,7 @@ struct GaugeConfig {
 struct SpallConfig {
   std::string gauge;  // an interface-velocity gauge between target and window
   int target = -1, window = -1;
-  int axis = 1;  // impact direction
+  int axis = 1;                                               // impact direction
   std::optional<double> experimentStrength, experimentPlane;  // Pa; m above the rear face
 };
 

@@ -10,7 +10,8 @@ namespace shatter {
 
 namespace {
 
-int axisIndex(const YamlReader& r, const YAML::Node& node, const std::string& letter, int dimension) {
+int axisIndex(const YamlReader& r, const YAML::Node& node, const std::string& letter,
+              int dimension) {
   const int a = letter == "x" ? 0 : letter == "y" ? 1 : letter == "z" ? 2 : -1;
   if (a < 0 || a >= dimension)
     r.fail(node, "axis '" + letter + "' does not exist in " + std::to_string(dimension) + "D");
@@ -34,8 +35,10 @@ ShapeSpec readShape(const YamlReader& r, const YAML::Node& body, int dimension,
     r.allowKeys(n, {"center", "radius", "inner_radius"}, "sphere");
     SphereSpec s;
     s.center = r.vector(r.require(n, "center", "sphere"), dimension, dim::length, "sphere center");
-    s.radius = r.quantity(r.require(n, "radius", "sphere"), dim::length, "radius", Range::positive());
-    s.innerRadius = r.quantity(n, "inner_radius", dim::length, Range{0.0, s.radius, false, true}, 0.0);
+    s.radius =
+        r.quantity(r.require(n, "radius", "sphere"), dim::length, "radius", Range::positive());
+    s.innerRadius =
+        r.quantity(n, "inner_radius", dim::length, Range{0.0, s.radius, false, true}, 0.0);
     shape = s, ++found;
   }
   if (const auto n = body["cylinder"]) {
@@ -45,17 +48,21 @@ ShapeSpec readShape(const YamlReader& r, const YAML::Node& body, int dimension,
     c.axis = r.vector(r.require(n, "axis", "cylinder"), dimension, dim::none, "cylinder axis");
     if (c.axis.norm() == 0) r.fail(n["axis"], "cylinder axis must not be zero");
     c.axis.normalize();
-    c.radius = r.quantity(r.require(n, "radius", "cylinder"), dim::length, "radius", Range::positive());
-    c.length = r.quantity(r.require(n, "length", "cylinder"), dim::length, "length", Range::positive());
+    c.radius =
+        r.quantity(r.require(n, "radius", "cylinder"), dim::length, "radius", Range::positive());
+    c.length =
+        r.quantity(r.require(n, "length", "cylinder"), dim::length, "length", Range::positive());
     shape = c, ++found;
   }
-  if (found != 1) r.fail(body, "body '" + name + "' needs exactly one shape: box, sphere or cylinder");
+  if (found != 1)
+    r.fail(body, "body '" + name + "' needs exactly one shape: box, sphere or cylinder");
   return shape;
 }
 
 void readSph(const YamlReader& r, const YAML::Node& n, sph::Options& o) {
-  r.allowKeys(n, {"kernel", "h_factor", "alpha", "beta", "artificial_stress",
-                  "artificial_stress_exponent", "xsph", "gradient_correction", "cfl", "sort_every"},
+  r.allowKeys(n,
+              {"kernel", "h_factor", "alpha", "beta", "artificial_stress",
+               "artificial_stress_exponent", "xsph", "gradient_correction", "cfl", "sort_every"},
               "sph");
   if (n["kernel"]) {
     const std::string k = r.text(n["kernel"], "kernel");
@@ -69,13 +76,16 @@ void readSph(const YamlReader& r, const YAML::Node& n, sph::Options& o) {
   o.hFactor = r.quantity(n, "h_factor", dim::none, Range{0.8, 3.0}, o.hFactor);
   o.alpha = r.quantity(n, "alpha", dim::none, Range{0.0, 10.0}, o.alpha);
   o.beta = r.quantity(n, "beta", dim::none, Range{0.0, 20.0}, o.beta);
-  o.artificialStress = r.quantity(n, "artificial_stress", dim::none, Range{0.0, 1.0}, o.artificialStress);
-  o.artificialStressExponent =
-      r.quantity(n, "artificial_stress_exponent", dim::none, Range{1.0, 10.0}, o.artificialStressExponent);
+  o.artificialStress =
+      r.quantity(n, "artificial_stress", dim::none, Range{0.0, 1.0}, o.artificialStress);
+  o.artificialStressExponent = r.quantity(n, "artificial_stress_exponent", dim::none,
+                                          Range{1.0, 10.0}, o.artificialStressExponent);
   o.xsph = r.quantity(n, "xsph", dim::none, Range{0.0, 1.0}, o.xsph);
-  if (n["gradient_correction"]) o.gradientCorrection = r.boolean(n["gradient_correction"], "gradient_correction");
+  if (n["gradient_correction"])
+    o.gradientCorrection = r.boolean(n["gradient_correction"], "gradient_correction");
   o.cfl = r.quantity(n, "cfl", dim::none, Range{0.0, 1.0, true, false}, o.cfl);
-  o.sortEvery = static_cast<int>(r.quantity(n, "sort_every", dim::none, Range{0.0, 1e6}, o.sortEvery));
+  o.sortEvery =
+      static_cast<int>(r.quantity(n, "sort_every", dim::none, Range{0.0, 1e6}, o.sortEvery));
 }
 
 }  // namespace
@@ -112,16 +122,19 @@ Config readDeck(const std::string& path) {
   }
   const YamlReader r(path);
   if (!root.IsMap()) throw InputError("a deck must be a map of keys", {path, 1, 1});
-  r.allowKeys(root, {"problem", "description", "dimension", "end_time", "bodies", "boundaries",
-                     "gauges", "output", "checkpoint", "sph", "analysis", "bonded"},
+  r.allowKeys(root,
+              {"problem", "description", "dimension", "end_time", "bodies", "boundaries", "gauges",
+               "output", "checkpoint", "sph", "analysis", "bonded"},
               "the deck");
   cfg.problem = root["problem"] ? r.text(root["problem"], "problem") : "unnamed";
   const YAML::Node dimNode = r.require(root, "dimension", "the deck");
   const std::string dimText = r.text(dimNode, "dimension");
-  if (dimText != "1" && dimText != "2" && dimText != "3") r.fail(dimNode, "dimension must be 1, 2 or 3");
+  if (dimText != "1" && dimText != "2" && dimText != "3")
+    r.fail(dimNode, "dimension must be 1, 2 or 3");
   cfg.dimension = std::stoi(dimText);
   const int D = cfg.dimension;
-  cfg.endTime = r.quantity(r.require(root, "end_time", "the deck"), dim::time, "end_time", Range::positive());
+  cfg.endTime =
+      r.quantity(r.require(root, "end_time", "the deck"), dim::time, "end_time", Range::positive());
   if (root["sph"]) readSph(r, root["sph"], cfg.sph);
 
   const YAML::Node bodies = r.require(root, "bodies", "the deck");
@@ -133,8 +146,9 @@ Config readDeck(const std::string& path) {
     b.name = kv.first.as<std::string>();
     const YAML::Node n = kv.second;
     b.where = r.where(kv.first);
-    r.allowKeys(n, {"material", "method", "resolution", "box", "sphere", "cylinder", "velocity",
-                    "internal_energy"},
+    r.allowKeys(n,
+                {"material", "method", "resolution", "box", "sphere", "cylinder", "velocity",
+                 "internal_energy"},
                 "body '" + b.name + "'");
     const YAML::Node matNode = r.require(n, "material", "body '" + b.name + "'");
     const std::string key = matNode.IsScalar() ? matNode.Scalar() : YAML::Dump(matNode);
@@ -157,9 +171,11 @@ Config readDeck(const std::string& path) {
   }
 
   if (const auto bl = root["bonded"]) {
-    if (!bl.IsSequence()) r.fail(bl, "bonded must be a list of body pairs, e.g. [[target, window]]");
+    if (!bl.IsSequence())
+      r.fail(bl, "bonded must be a list of body pairs, e.g. [[target, window]]");
     for (const auto& pair : bl) {
-      if (!pair.IsSequence() || pair.size() != 2) r.fail(pair, "each bonded entry names two bodies");
+      if (!pair.IsSequence() || pair.size() != 2)
+        r.fail(pair, "each bonded entry names two bodies");
       int k[2];
       for (int m = 0; m < 2; ++m) {
         k[m] = cfg.bodyIndex(r.text(pair[m], "body"));
@@ -220,7 +236,8 @@ Config readDeck(const std::string& path) {
           r.fail(between, "between must list two bodies");
         for (const auto& b : between) g.bodies.push_back(bodyRef(b));
       } else {
-        r.fail(n["type"], "unknown gauge type '" + type + "' (known: velocity, interface-velocity)");
+        r.fail(n["type"],
+               "unknown gauge type '" + type + "' (known: velocity, interface-velocity)");
       }
       g.at = r.vector(r.require(n, "at", "gauge"), D, dim::length, "gauge position");
       cfg.gauges.push_back(g);
@@ -233,8 +250,8 @@ Config readDeck(const std::string& path) {
     if (o["fields"]) {
       for (const auto& f : o["fields"]) {
         const std::string name = r.text(f, "field");
-        static const char* known[] = {"velocity", "pressure", "density", "damage", "stress",
-                                      "plastic_strain", "internal_energy", "body"};
+        static const char* known[] = {"velocity", "pressure",       "density",         "damage",
+                                      "stress",   "plastic_strain", "internal_energy", "body"};
         bool ok = false;
         for (const char* k : known) ok = ok || name == k;
         if (!ok)
@@ -251,7 +268,8 @@ Config readDeck(const std::string& path) {
     r.allowKeys(c, {"every_steps", "every_minutes"}, "checkpoint");
     cfg.checkpointEverySteps =
         static_cast<long>(r.quantity(c, "every_steps", dim::none, Range::nonNegative(), 0.0));
-    cfg.checkpointEveryMinutes = r.quantity(c, "every_minutes", dim::none, Range::nonNegative(), 0.0);
+    cfg.checkpointEveryMinutes =
+        r.quantity(c, "every_minutes", dim::none, Range::nonNegative(), 0.0);
   }
 
   if (const auto a = root["analysis"]) {
@@ -261,8 +279,11 @@ Config readDeck(const std::string& path) {
       SpallConfig sc;
       sc.gauge = r.text(r.require(s, "gauge", "spall analysis"), "gauge");
       bool found = false;
-      for (const auto& g : cfg.gauges) found = found || (g.name == sc.gauge && g.type == GaugeType::InterfaceVelocity);
-      if (!found) r.fail(s["gauge"], "spall analysis needs an interface-velocity gauge named '" + sc.gauge + "'");
+      for (const auto& g : cfg.gauges)
+        found = found || (g.name == sc.gauge && g.type == GaugeType::InterfaceVelocity);
+      if (!found)
+        r.fail(s["gauge"],
+               "spall analysis needs an interface-velocity gauge named '" + sc.gauge + "'");
       for (auto [key, slot] : {std::pair{"target", &sc.target}, std::pair{"window", &sc.window}}) {
         const YAML::Node b = r.require(s, key, "spall analysis");
         *slot = cfg.bodyIndex(r.text(b, key));
@@ -274,7 +295,8 @@ Config readDeck(const std::string& path) {
         if (e["spall_strength"])
           sc.experimentStrength = r.quantity(e["spall_strength"], dim::pressure, "spall_strength");
         if (e["spall_plane_above_rear_face"])
-          sc.experimentPlane = r.quantity(e["spall_plane_above_rear_face"], dim::length, "spall plane");
+          sc.experimentPlane =
+              r.quantity(e["spall_plane_above_rear_face"], dim::length, "spall plane");
       }
       cfg.spall = sc;
     }

@@ -62,7 +62,8 @@ Eos readEos(const YamlReader& r, const YAML::Node& n, double rho0, const Elastic
   if (type == "mie-gruneisen") {
     r.allowKeys(n, {"type", "c0", "s", "gamma0"}, "mie-gruneisen eos");
     MieGruneisenEos e{rho0, 0, 0, 0};
-    e.c0 = r.quantity(r.require(n, "c0", "mie-gruneisen eos"), dim::velocity, "c0", Range::positive());
+    e.c0 =
+        r.quantity(r.require(n, "c0", "mie-gruneisen eos"), dim::velocity, "c0", Range::positive());
     e.s = r.quantity(r.require(n, "s", "mie-gruneisen eos"), dim::none, "s", Range::nonNegative());
     e.gamma0 = r.quantity(r.require(n, "gamma0", "mie-gruneisen eos"), dim::none, "gamma0",
                           Range::nonNegative());
@@ -73,8 +74,8 @@ Eos readEos(const YamlReader& r, const YAML::Node& n, double rho0, const Elastic
     return IdealGasEos{r.quantity(r.require(n, "gamma", "ideal-gas eos"), dim::none, "gamma",
                                   Range{1.0, 10.0, true, false})};
   }
-  r.fail(n["type"], "unknown eos type '" + type +
-                        "' (known: linear, polynomial, mie-gruneisen, ideal-gas)");
+  r.fail(n["type"],
+         "unknown eos type '" + type + "' (known: linear, polynomial, mie-gruneisen, ideal-gas)");
 }
 
 Strength readStrength(const YamlReader& r, const YAML::Node& n, const Elastic& el) {
@@ -157,8 +158,9 @@ Material readMaterial(const YamlReader& deck, const YAML::Node& node,
       spec = overlay(preset, node);  // positions of inline blocks stay those of the deck
     }
   }
-  r.allowKeys(spec, {"name", "preset", "description", "density", "elastic", "eos", "strength",
-                     "failure", "citations"},
+  r.allowKeys(spec,
+              {"name", "preset", "description", "density", "elastic", "eos", "strength", "failure",
+               "citations"},
               "material");
   Material m;
   m.name = spec["name"] ? r.text(spec["name"], "name") : presetName;

@@ -18,7 +18,8 @@ struct Array {
 };
 
 template <class T>
-Array makeArray(const std::string& name, const char* type, int components, const std::vector<T>& v) {
+Array makeArray(const std::string& name, const char* type, int components,
+                const std::vector<T>& v) {
   Array a{name, type, components, {}};
   a.bytes.resize(v.size() * sizeof(T));
   std::memcpy(a.bytes.data(), v.data(), a.bytes.size());
@@ -115,8 +116,11 @@ void writePvd(const std::string& path, const std::vector<std::pair<double, std::
   out << "</Collection>\n</VTKFile>\n";
 }
 
-template void writeVtu<1>(const std::string&, const sph::Particles<1>&, const std::vector<std::string>&);
-template void writeVtu<2>(const std::string&, const sph::Particles<2>&, const std::vector<std::string>&);
-template void writeVtu<3>(const std::string&, const sph::Particles<3>&, const std::vector<std::string>&);
+template void writeVtu<1>(const std::string&, const sph::Particles<1>&,
+                          const std::vector<std::string>&);
+template void writeVtu<2>(const std::string&, const sph::Particles<2>&,
+                          const std::vector<std::string>&);
+template void writeVtu<3>(const std::string&, const sph::Particles<3>&,
+                          const std::vector<std::string>&);
 
 }  // namespace shatter

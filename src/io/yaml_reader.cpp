@@ -82,8 +82,8 @@ double YamlReader::quantity(const YAML::Node& node, const Dimension& d, const st
   return v;
 }
 
-double YamlReader::quantity(const YAML::Node& map, const char* key, const Dimension& d,
-                            Range range, double fallback) const {
+double YamlReader::quantity(const YAML::Node& map, const char* key, const Dimension& d, Range range,
+                            double fallback) const {
   const YAML::Node n = map[key];
   return n ? quantity(n, d, key, range) : fallback;
 }

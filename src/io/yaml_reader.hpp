@@ -18,7 +18,9 @@ struct Range {
   double hi = std::numeric_limits<double>::infinity();
   bool loOpen = false, hiOpen = false;
   static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range nonNegative() {
+    return {0.0, std::numeric_limits<double>::infinity(), false, false};
+  }
   bool contains(double v) const {
     return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
   }

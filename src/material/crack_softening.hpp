@@ -18,7 +18,7 @@ namespace shatter {
 // History slots used by the crack model.
 inline constexpr int kCrackOpening = 0;     // current crack opening strain eps_o
 inline constexpr int kCrackMaxOpening = 1;  // largest opening reached
-inline constexpr int kCrackNormal = 2;      // slots 2..4: unit crack normal (zero before initiation)
+inline constexpr int kCrackNormal = 2;  // slots 2..4: unit crack normal (zero before initiation)
 
 struct NoFailure {};
 
@@ -32,8 +32,7 @@ struct CrackSoftening {
   // Opening strain increment that brings the normal stress sigma1 onto the softening envelope.
   // M: constrained modulus K + 4G/3; eps_o, eps_m: current and largest opening; eps_f: failure
   // strain.
-  double openingIncrement(double sigma1, double M, double eps_o, double eps_m,
-                          double eps_f) const {
+  double openingIncrement(double sigma1, double M, double eps_o, double eps_m, double eps_f) const {
     const double allowed = sigma_t * std::max(0.0, 1.0 - eps_m / eps_f);
     if (sigma1 <= allowed) return 0.0;
     const double reopen = (sigma1 - allowed) / M;

@@ -64,7 +64,9 @@ double Material::soundSpeed(double rho, const PointState& s) const {
   return std::sqrt(std::max(bulk, 0.0) + 4.0 * shearModulus() / (3.0 * rho));
 }
 
-double Material::pressure(double rho, double e) const { return evaluateEos(eos, rho, e).p; }
+double Material::pressure(double rho, double e) const {
+  return evaluateEos(eos, rho, e).p;
+}
 
 double Material::shearModulus() const {
   return std::visit([](const auto& m) { return m.shearModulus(); }, strength);

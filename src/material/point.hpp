@@ -22,21 +22,27 @@ struct PointKinematics {
 // (it owns the energy equation, including artificial-viscosity heating); the material
 // update returns pressure and deviatoric stress consistent with it.
 struct PointState {
-  double e = 0;            // specific internal energy, J/kg
-  Mat3 S = Mat3::Zero();   // deviatoric Cauchy stress, Pa
-  double p = 0;            // pressure (positive in compression), Pa
-  double eps_p = 0;        // equivalent plastic strain
-  double damage = 0;       // 0 intact .. 1 fully failed
-  double temperature = 0;  // K (0 when the material has no thermal model)
+  double e = 0;                     // specific internal energy, J/kg
+  Mat3 S = Mat3::Zero();            // deviatoric Cauchy stress, Pa
+  double p = 0;                     // pressure (positive in compression), Pa
+  double eps_p = 0;                 // equivalent plastic strain
+  double damage = 0;                // 0 intact .. 1 fully failed
+  double temperature = 0;           // K (0 when the material has no thermal model)
   std::array<double, 6> history{};  // model-specific history slots
 
   Mat3 sigma() const { return S - p * Mat3::Identity(); }
 };
 
 // Second invariant of a deviatoric tensor, J2 = S:S / 2.
-inline double secondInvariant(const Mat3& S) { return 0.5 * S.squaredNorm(); }
+inline double secondInvariant(const Mat3& S) {
+  return 0.5 * S.squaredNorm();
+}
 // Von Mises equivalent stress, sqrt(3 J2).
-inline double vonMises(const Mat3& S) { return std::sqrt(1.5 * S.squaredNorm()); }
-inline Mat3 deviator(const Mat3& A) { return A - (A.trace() / 3.0) * Mat3::Identity(); }
+inline double vonMises(const Mat3& S) {
+  return std::sqrt(1.5 * S.squaredNorm());
+}
+inline Mat3 deviator(const Mat3& A) {
+  return A - (A.trace() / 3.0) * Mat3::Identity();
+}
 
 }  // namespace shatter

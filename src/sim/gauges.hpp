@@ -15,9 +15,9 @@ namespace shatter {
 template <int Dim>
 struct Gauge {
   GaugeConfig config;
-  std::int64_t particleId = -1;          // velocity gauge
-  Vec<Dim> point = Vec<Dim>::Zero();     // interface gauge: current position
-  std::vector<double> samples;           // rows of (time, v_0 .. v_{Dim-1})
+  std::int64_t particleId = -1;       // velocity gauge
+  Vec<Dim> point = Vec<Dim>::Zero();  // interface gauge: current position
+  std::vector<double> samples;        // rows of (time, v_0 .. v_{Dim-1})
 
   static constexpr int kColumns = 1 + Dim;
 

@@ -5,9 +5,9 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstring>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -27,7 +27,9 @@ namespace fs = std::filesystem;
 namespace {
 
 volatile std::sig_atomic_t gInterrupted = 0;
-extern "C" void onInterrupt(int) { gInterrupted = 1; }
+extern "C" void onInterrupt(int) {
+  gInterrupted = 1;
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -55,7 +57,8 @@ void writeState(const std::string& path, const Config& cfg, const sph::Solver<Di
     out.write(kMagic, sizeof kMagic);
     binary::putString(out, cfg.deckHash());
     binary::put<int>(out, Dim);
-    binary::put(out, solver.time()), binary::put(out, solver.dt()), binary::put(out, solver.steps());
+    binary::put(out, solver.time()), binary::put(out, solver.dt()),
+        binary::put(out, solver.steps());
     binary::put(out, solver.lastSortStep());
     binary::put(out, rs.nextOutput), binary::put(out, rs.initialEnergy);
     binary::put(out, rs.initialMomentum), binary::put(out, rs.momentumScale);
@@ -85,7 +88,8 @@ void readState(const std::string& path, const Config& cfg, sph::Solver<Dim>& sol
   if (!in || std::memcmp(magic, kMagic, sizeof magic) != 0)
     throw InputError(path + " is not a Shatter checkpoint");
   if (binary::getString(in) != cfg.deckHash())
-    throw InputError("checkpoint " + path + " was written by a different deck; resume needs the same deck");
+    throw InputError("checkpoint " + path +
+                     " was written by a different deck; resume needs the same deck");
   int dim = 0;
   binary::get(in, dim);
   double time = 0, dt = 0;
@@ -185,8 +189,9 @@ int runDim(const Config& cfg, const RunOptions& opt) {
       throw InputError("cannot resume: no checkpoint in " + out.string());
   } else if (fs::exists(out) && !fs::is_empty(out)) {
     if (!opt.force)
-      throw InputError("output folder '" + out.string() +
-                       "' exists and is not empty; choose another --out or add --force to replace it");
+      throw InputError(
+          "output folder '" + out.string() +
+          "' exists and is not empty; choose another --out or add --force to replace it");
     fs::remove_all(out);
   }
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
@@ -202,7 +207,8 @@ int runDim(const Config& cfg, const RunOptions& opt) {
   for (const auto& m : cfg.materials)
     for (const auto& c : m.citations) std::cerr << "material " << m.name << ": " << c << '\n';
 
-  for (const char* sub : {"gauges", "fields", "checkpoint", "plots"}) fs::create_directories(out / sub);
+  for (const char* sub : {"gauges", "fields", "checkpoint", "plots"})
+    fs::create_directories(out / sub);
   const std::string checkpoint = (out / "checkpoint" / "state.bin").string();
 
   if (opt.resume) {
@@ -218,7 +224,8 @@ int runDim(const Config& cfg, const RunOptions& opt) {
 
   auto recordEnergy = [&] {
     const auto t = solver.totals();
-    rs.energy.insert(rs.energy.end(), {solver.time(), t.kinetic, t.internal, t.kinetic + t.internal});
+    rs.energy.insert(rs.energy.end(),
+                     {solver.time(), t.kinetic, t.internal, t.kinetic + t.internal});
   };
   auto writeFrame = [&] {
     const std::size_t k = rs.frameTimes.size();
@@ -250,14 +257,17 @@ int runDim(const Config& cfg, const RunOptions& opt) {
       solver.step();
       for (auto& g : rs.gauges) g.sample(solver, dt);
       if (solver.steps() % 10 == 0) recordEnergy();
-      if (solver.time() >= rs.nextOutput * (1 - 1e-12) && solver.time() < cfg.endTime * (1 - 1e-12)) {
+      if (solver.time() >= rs.nextOutput * (1 - 1e-12) &&
+          solver.time() < cfg.endTime * (1 - 1e-12)) {
         writeFrame();
         rs.nextOutput += cfg.outputEvery > 0 ? cfg.outputEvery : cfg.endTime;
       }
       const auto now = Clock::now();
-      const bool byStep = cfg.checkpointEverySteps > 0 && solver.steps() % cfg.checkpointEverySteps == 0;
+      const bool byStep =
+          cfg.checkpointEverySteps > 0 && solver.steps() % cfg.checkpointEverySteps == 0;
       const bool byWall = cfg.checkpointEveryMinutes > 0 &&
-                          std::chrono::duration<double>(now - lastCheckpoint).count() >= 60 * cfg.checkpointEveryMinutes;
+                          std::chrono::duration<double>(now - lastCheckpoint).count() >=
+                              60 * cfg.checkpointEveryMinutes;
       if (byStep || byWall) {
         writeState(checkpoint, cfg, solver, rs);
         writeHistories(out, rs, Dim);
@@ -294,7 +304,8 @@ int runDim(const Config& cfg, const RunOptions& opt) {
     recordEnergy();
     writeFrame();
     writeState(checkpoint, cfg, solver, rs);
-    if (code == 0) fs::copy_file(checkpoint, out / "final_state.bin", fs::copy_options::overwrite_existing);
+    if (code == 0)
+      fs::copy_file(checkpoint, out / "final_state.bin", fs::copy_options::overwrite_existing);
   }
   writeHistories(out, rs, Dim);
 
@@ -321,9 +332,12 @@ int runDim(const Config& cfg, const RunOptions& opt) {
   j["particles"] = p.nReal;
   j["wall_time_s"] = wall;
   j["particle_steps_per_s"] = wall > 0 ? static_cast<double>(p.nReal) * steps / wall : 0.0;
-  j["particle_steps_per_s_per_thread"] = j["particle_steps_per_s"].get<double>() / omp_get_max_threads();
-  j["phase_seconds"] = {{"neighbours", pt.neighbours}, {"forces", pt.forces},
-                        {"material", pt.material}, {"integration", pt.integration}};
+  j["particle_steps_per_s_per_thread"] =
+      j["particle_steps_per_s"].get<double>() / omp_get_max_threads();
+  j["phase_seconds"] = {{"neighbours", pt.neighbours},
+                        {"forces", pt.forces},
+                        {"material", pt.material},
+                        {"integration", pt.integration}};
   j["energy_initial"] = rs.initialEnergy;
   j["energy_final"] = energyNow;
   j["relative_energy_error"] = std::abs(energyNow - rs.initialEnergy) / energyScale;
@@ -356,10 +370,17 @@ int runDim(const Config& cfg, const RunOptions& opt) {
       const auto sp = spallFromInterfaceVelocity(time, speed, zt, zw);
       const auto [depth, damage] = spallPlane(p, sc.target, sc.axis);
       auto& js = j["spall"];
-      js = {{"sign", sign}, {"v_max_m_per_s", sp.vMax}, {"t_max_s", sp.tMax}, {"v_min_m_per_s", sp.vMin},
-            {"t_min_s", sp.tMin}, {"pull_back_found", sp.pullBack},
-            {"spall_strength_Pa", sp.strength}, {"impedance_target", zt}, {"impedance_window", zw},
-            {"spall_plane_above_rear_face_m", depth}, {"spall_plane_mean_damage", damage}};
+      js = {{"sign", sign},
+            {"v_max_m_per_s", sp.vMax},
+            {"t_max_s", sp.tMax},
+            {"v_min_m_per_s", sp.vMin},
+            {"t_min_s", sp.tMin},
+            {"pull_back_found", sp.pullBack},
+            {"spall_strength_Pa", sp.strength},
+            {"impedance_target", zt},
+            {"impedance_window", zw},
+            {"spall_plane_above_rear_face_m", depth},
+            {"spall_plane_mean_damage", damage}};
       if (sc.experimentStrength) js["experiment_spall_strength_Pa"] = *sc.experimentStrength;
       if (sc.experimentPlane) js["experiment_spall_plane_above_rear_face_m"] = *sc.experimentPlane;
     }
@@ -385,9 +406,12 @@ int runDim(const Config& cfg, const RunOptions& opt) {
 
 int runDeck(const Config& cfg, const RunOptions& options) {
   switch (cfg.dimension) {
-    case 1: return runDim<1>(cfg, options);
-    case 2: return runDim<2>(cfg, options);
-    default: return runDim<3>(cfg, options);
+    case 1:
+      return runDim<1>(cfg, options);
+    case 2:
+      return runDim<2>(cfg, options);
+    default:
+      return runDim<3>(cfg, options);
   }
 }
 

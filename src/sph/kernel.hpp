@@ -19,13 +19,13 @@ struct Kernel {
   double norm(double h) const {
     const double hd = Dim == 1 ? h : (Dim == 2 ? h * h : h * h * h);
     if (type == KernelType::CubicSpline) {
-      constexpr double s = Dim == 1 ? 2.0 / 3.0
+      constexpr double s = Dim == 1   ? 2.0 / 3.0
                            : Dim == 2 ? 10.0 / (7.0 * std::numbers::pi)
                                       : 1.0 / std::numbers::pi;
       return s / hd;
     }
     // Wendland C2 with H = 2h: sigma / H^d.
-    constexpr double s = Dim == 1 ? 5.0 / 4.0
+    constexpr double s = Dim == 1   ? 5.0 / 4.0
                          : Dim == 2 ? 7.0 / std::numbers::pi
                                     : 21.0 / (2.0 * std::numbers::pi);
     constexpr double scale = Dim == 1 ? 2.0 : (Dim == 2 ? 4.0 : 8.0);
@@ -54,14 +54,14 @@ struct Kernel {
     const double invH2 = invH * invH;
     const double hd = Dim == 1 ? invH : (Dim == 2 ? invH2 : invH2 * invH);
     if (type == KernelType::CubicSpline) {
-      constexpr double s = Dim == 1 ? 2.0 / 3.0
+      constexpr double s = Dim == 1   ? 2.0 / 3.0
                            : Dim == 2 ? 10.0 / (7.0 * std::numbers::pi)
                                       : 1.0 / std::numbers::pi;
       if (q < 1.0) return s * hd * invH2 * (-3.0 + 2.25 * q);
       const double t = 2.0 - q;
       return -0.75 * s * hd * invH2 * t * t / q;
     }
-    constexpr double s = Dim == 1 ? 5.0 / 4.0
+    constexpr double s = Dim == 1   ? 5.0 / 4.0
                          : Dim == 2 ? 7.0 / std::numbers::pi
                                     : 21.0 / (2.0 * std::numbers::pi);
     constexpr double scale = Dim == 1 ? 2.0 : (Dim == 2 ? 4.0 : 8.0);

@@ -127,16 +127,15 @@ void CellList<Dim>::build(const std::vector<Vec<Dim>>& x, const std::vector<doub
 }
 
 template <int Dim>
-std::vector<std::uint32_t> CellList<Dim>::mortonOrder(const std::vector<Vec<Dim>>& x,
-                                                      std::size_t n, double cell) {
+std::vector<std::uint32_t> CellList<Dim>::mortonOrder(const std::vector<Vec<Dim>>& x, std::size_t n,
+                                                      double cell) {
   std::vector<Vec<Dim>> pts(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
   const Grid<Dim> g = makeGrid(pts, cell);
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = g.coords(pts[i]);
     std::uint64_t key = 0;
-    for (int d = 0; d < Dim; ++d)
-      key |= spreadBits(static_cast<std::uint64_t>(c[d]), Dim) << d;
+    for (int d = 0; d < Dim; ++d) key |= spreadBits(static_cast<std::uint64_t>(c[d]), Dim) << d;
     keys[i] = {key, static_cast<std::uint32_t>(i)};
   }
   std::sort(keys.begin(), keys.end());

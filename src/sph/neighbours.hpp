@@ -21,8 +21,8 @@ class CellList {
  public:
   // Finds, for each of the first nQuery particles, all particles j != i with
   // |x_i - x_j| < radius_i + radius_j (radius: half the pair's search distance).
-  void build(const std::vector<Vec<Dim>>& x, const std::vector<double>& radius,
-             std::size_t nQuery, NeighbourList& out);
+  void build(const std::vector<Vec<Dim>>& x, const std::vector<double>& radius, std::size_t nQuery,
+             NeighbourList& out);
 
   // Order of the first n particles along a Morton (Z-order) curve of cells of size `cell`.
   static std::vector<std::uint32_t> mortonOrder(const std::vector<Vec<Dim>>& x, std::size_t n,

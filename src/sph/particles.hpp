@@ -25,7 +25,7 @@ struct Particles {
   std::vector<Vec<Dim>> xBuild;     // position when the neighbour lists were last built
   std::vector<double> hBuild;       // smoothing length then
   std::vector<Mat<Dim>> gradV;
-  std::vector<double> muMax;        // largest viscosity mu over neighbours (time step)
+  std::vector<double> muMax;  // largest viscosity mu over neighbours (time step)
 
   std::size_t nReal = 0;
   std::size_t size() const { return x.size(); }
@@ -49,7 +49,8 @@ struct Particles {
   void addReal(const Vec<Dim>& pos, const Vec<Dim>& vel, double mass, double density,
                double smoothing, double dx, const PointState& s, int mat, int bod,
                std::int64_t globalId) {
-    x.push_back(pos), v.push_back(vel), vStar.push_back(vel), m.push_back(mass), rho.push_back(density);
+    x.push_back(pos), v.push_back(vel), vStar.push_back(vel), m.push_back(mass),
+        rho.push_back(density);
     h.push_back(smoothing), cs.push_back(0.0), state.push_back(s), material.push_back(mat);
     body.push_back(bod), id.push_back(globalId), a.push_back(Vec<Dim>::Zero());
     xsph.push_back(Vec<Dim>::Zero()), de.push_back(0.0), spacing.push_back(dx);

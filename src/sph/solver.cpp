@@ -89,8 +89,7 @@ void Solver<Dim>::step() {
   const double next = stableStep();
   if (next < 1e-6 * dt) {
     std::ostringstream msg;
-    msg << "time step collapsed from " << dt << " s to " << next << " s at t = " << time_
-        << " s";
+    msg << "time step collapsed from " << dt << " s to " << next << " s at t = " << time_ << " s";
     throw InstabilityError(msg.str());
   }
   dt_ = next;
@@ -270,7 +269,8 @@ void Solver<Dim>::velocityGradients() {
       // A contact pair deforms the particle while it closes or carries compression; bodies that
       // separate without compression between them do not stretch each other.
       if (anyContactPair && !bonded(p_.body[i], p_.body[j]) && (p_.v[i] - p_.v[j]).dot(xij) >= 0) {
-        const Mat<Dim> sum = (p_.state[i].sigma() + p_.state[j].sigma()).template topLeftCorner<Dim, Dim>();
+        const Mat<Dim> sum =
+            (p_.state[i].sigma() + p_.state[j].sigma()).template topLeftCorner<Dim, Dim>();
         if (xij.dot(sum * xij) >= 0) continue;
       }
       const double r2 = xij.squaredNorm();
@@ -282,8 +282,8 @@ void Solver<Dim>::velocityGradients() {
       grad += Vj * (p_.v[j] - p_.v[i]) * gradW.transpose();
       if (options_.gradientCorrection) moment -= Vj * xij * gradW.transpose();
       if (xsph)
-        smooth += (2.0 * p_.m[j] / (p_.rho[i] + p_.rho[j]) * kernel_.value(r, hij)) *
-                  (p_.v[j] - p_.v[i]);
+        smooth +=
+            (2.0 * p_.m[j] / (p_.rho[i] + p_.rho[j]) * kernel_.value(r, hij)) * (p_.v[j] - p_.v[i]);
     }
     if (options_.gradientCorrection && std::abs(moment.determinant()) > 1e-3)
       grad = grad * moment.inverse();
@@ -337,8 +337,8 @@ void Solver<Dim>::forces() {
   const auto all = static_cast<std::int64_t>(total);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < all; ++i)
-    sigmaRho2_[i] = p_.state[i].sigma().template topLeftCorner<Dim, Dim>() /
-                    (p_.rho[i] * p_.rho[i]);
+    sigmaRho2_[i] =
+        p_.state[i].sigma().template topLeftCorner<Dim, Dim>() / (p_.rho[i] * p_.rho[i]);
   const bool anyContactPair = anyContact();
   if (anyContactPair) {
     compressiveRho2_.resize(total);
@@ -403,7 +403,8 @@ double Solver<Dim>::stableStep() const {
   double dt = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p_.nReal; ++i) {
     const double h = p_.h[i];
-    const double signal = p_.cs[i] + 1.2 * (options_.alpha * p_.cs[i] + options_.beta * p_.muMax[i]);
+    const double signal =
+        p_.cs[i] + 1.2 * (options_.alpha * p_.cs[i] + options_.beta * p_.muMax[i]);
     dt = std::min(dt, h / signal);
     const double acc = p_.a[i].norm();
     if (acc > 0) dt = std::min(dt, std::sqrt(h / acc));
@@ -428,8 +429,8 @@ void Solver<Dim>::checkState() const {
     if (!bad) continue;
     std::ostringstream msg;
     msg << "body '" << bodyNames_[p_.body[i]] << "', particle " << p_.id[i] << ": " << bad
-        << " became invalid at t = " << time_ << " s, step " << steps_ << " (density "
-        << p_.rho[i] << " kg/m^3)";
+        << " became invalid at t = " << time_ << " s, step " << steps_ << " (density " << p_.rho[i]
+        << " kg/m^3)";
     throw InstabilityError(msg.str());
   }
 }

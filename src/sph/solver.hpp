@@ -17,10 +17,10 @@ namespace shatter::sph {
 
 struct Options {
   KernelType kernel = KernelType::CubicSpline;
-  double hFactor = 1.3;           // h = hFactor x particle spacing
-  double alpha = 1.0;             // linear artificial viscosity (Monaghan & Gingold 1983)
-  double beta = 2.0;              // quadratic artificial viscosity
-  double artificialStress = 0.0;  // epsilon of Gray et al. (2001); 0 turns it off
+  double hFactor = 1.3;                   // h = hFactor x particle spacing
+  double alpha = 1.0;                     // linear artificial viscosity (Monaghan & Gingold 1983)
+  double beta = 2.0;                      // quadratic artificial viscosity
+  double artificialStress = 0.0;          // epsilon of Gray et al. (2001); 0 turns it off
   double artificialStressExponent = 4.0;  // n of Gray et al. (2001)
   double xsph = 0.0;                      // XSPH epsilon (Monaghan 1989); 0 turns it off
   bool gradientCorrection = false;        // Randles-Libersky corrected velocity gradient
@@ -118,10 +118,10 @@ class Solver {
   std::vector<std::uint32_t> ghostSource_;
   std::vector<std::int8_t> ghostPlane_;
   std::vector<double> radius_;
-  std::vector<double> volume_;  // m / rho per particle
+  std::vector<double> volume_;        // m / rho per particle
   std::vector<std::uint8_t> bonded_;  // nBodies_ x nBodies_
   int nBodies_ = 0;
-  bool anyContact_ = false;  // some pair of bodies meets in contact
+  bool anyContact_ = false;                // some pair of bodies meets in contact
   std::vector<Mat<Dim>> sigmaRho2_;        // sigma / rho^2 per particle (forces)
   std::vector<Mat<Dim>> compressiveRho2_;  // its negative (compressive) part, for contact
   double time_ = 0, dt_ = 0;

@@ -13,9 +13,9 @@ namespace shatter::test {
 
 inline Config deckFromText(const std::string& text) {
   static int counter = 0;
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("shatter_test_" + std::to_string(getpid()) + "_" +
-                     std::to_string(counter++) + ".yaml");
+  const auto path =
+      std::filesystem::temp_directory_path() /
+      ("shatter_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++) + ".yaml");
   {
     std::ofstream out(path);
     out << text;

@@ -18,7 +18,8 @@ double normalisation(sph::KernelType type, double hFactor) {
   sph::Kernel<Dim> k{type};
   const Vec<Dim> centre = Vec<Dim>::Constant(1.0 + 0.5 * dx);
   double sum = 0;
-  for (const auto& x : lattice.points) sum += k.value((x - centre).norm(), hFactor * dx) * lattice.cellVolume;
+  for (const auto& x : lattice.points)
+    sum += k.value((x - centre).norm(), hFactor * dx) * lattice.cellVolume;
   return sum;
 }
 
@@ -87,7 +88,8 @@ bodies:
   for (std::size_t i = 0; i < p.x.size(); ++i) p.v[i] = A * p.x[i];
   solver.initialise();
   double worst = 0;
-  for (std::size_t i = 0; i < p.nReal; ++i) worst = std::max(worst, (p.gradV[i] - A).norm() / A.norm());
+  for (std::size_t i = 0; i < p.nReal; ++i)
+    worst = std::max(worst, (p.gradV[i] - A).norm() / A.norm());
   return worst;
 }
 

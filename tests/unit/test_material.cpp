@@ -64,7 +64,8 @@ TEST(Eos, DerivativesMatchFiniteDifferences) {
   check(poly, 2900, 0);
   check(poly, 2500, 0);
   check(gas, 1.2, 2.5e5);
-  EXPECT_NEAR(std::sqrt(gas.evaluate(1.0, 2.5).soundSpeedSq(1.0)), std::sqrt(1.4 * 1.0 / 1.0), 1e-12);
+  EXPECT_NEAR(std::sqrt(gas.evaluate(1.0, 2.5).soundSpeedSq(1.0)), std::sqrt(1.4 * 1.0 / 1.0),
+              1e-12);
 }
 
 TEST(Strength, RadialReturnStaysOnTheYieldSurface) {

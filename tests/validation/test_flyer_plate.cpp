@@ -24,7 +24,8 @@ double impedance(const Material& m) {
 }  // namespace
 
 TEST(FlyerPlate, InterfaceVelocityArrivalAndSpall) {
-  const Config cfg = readDeck(std::string(SHATTER_SOURCE_DIR) + "/examples/flyer-plate-granite.yaml");
+  const Config cfg =
+      readDeck(std::string(SHATTER_SOURCE_DIR) + "/examples/flyer-plate-granite.yaml");
   const auto& flyer = cfg.bodies[cfg.bodyIndex("flyer")];
   const auto& target = cfg.bodies[cfg.bodyIndex("target")];
   const Material& al = cfg.materials[flyer.material];
@@ -32,12 +33,13 @@ TEST(FlyerPlate, InterfaceVelocityArrivalAndSpall) {
   const Material& pmma = cfg.materials[cfg.bodies[cfg.bodyIndex("window")].material];
   const double zf = impedance(al), zg = impedance(granite), zw = impedance(pmma);
   const double v0 = std::abs(flyer.velocity[1]);
-  const double uTarget = zf * v0 / (zf + zg);           // particle velocity in the granite
+  const double uTarget = zf * v0 / (zf + zg);                // particle velocity in the granite
   const double uInterface = 2.0 * zg * uTarget / (zg + zw);  // transmitted into the window
   const auto& box = std::get<BoxSpec>(target.shape);
   const double arrival = (box.hi[1] - box.lo[1]) / (zg / granite.rho0);
 
-  const auto out = std::filesystem::temp_directory_path() / ("shatter_flyer_" + std::to_string(getpid()));
+  const auto out =
+      std::filesystem::temp_directory_path() / ("shatter_flyer_" + std::to_string(getpid()));
   RunOptions opt;
   opt.outDir = out.string();
   opt.force = true;
@@ -64,11 +66,11 @@ TEST(FlyerPlate, InterfaceVelocityArrivalAndSpall) {
   }
   std::printf("interface velocity: peak %.2f m/s (impedance value %.2f m/s)\n", peak, uInterface);
   std::printf("arrival: %.3f us (%.3f us = thickness / C_L)\n", tArrival * 1e6, arrival * 1e6);
-  std::printf("spall strength %.1f MPa (experiment 41 MPa), V_min %.1f m/s, plane %.2f mm above the"
-              " rear face (experiment 7.6 mm)\n",
-              spall.at("spall_strength_Pa").get<double>() * 1e-6,
-              spall.at("v_min_m_per_s").get<double>(),
-              spall.at("spall_plane_above_rear_face_m").get<double>() * 1e3);
+  std::printf(
+      "spall strength %.1f MPa (experiment 41 MPa), V_min %.1f m/s, plane %.2f mm above the"
+      " rear face (experiment 7.6 mm)\n",
+      spall.at("spall_strength_Pa").get<double>() * 1e-6, spall.at("v_min_m_per_s").get<double>(),
+      spall.at("spall_plane_above_rear_face_m").get<double>() * 1e3);
   EXPECT_NEAR(peak, uInterface, 3.0);
   EXPECT_NEAR(tArrival, arrival, 0.25e-6);
   EXPECT_TRUE(spall.at("pull_back_found").get<bool>());

@@ -31,11 +31,13 @@ std::size_t nearest(const sph::Particles<1>& p, int body, double x) {
 std::string impactDeck(double flyerLength, double targetLength, double v0, double dx) {
   return "problem: impact\ndimension: 1\nend_time: 1 ms\nsph: {h_factor: 2.0}\n"
          "bodies:\n"
-         "  flyer: {material: " + std::string(kSteel) + ", resolution: " + std::to_string(dx) +
-         ", box: {min: [" + std::to_string(-flyerLength) + "], max: [0]}, velocity: [" +
-         std::to_string(v0) + "]}\n"
-         "  target: {material: " + std::string(kSteel) + ", resolution: " + std::to_string(dx) +
-         ", box: {min: [0], max: [" + std::to_string(targetLength) + "]}}\n";
+         "  flyer: {material: " +
+         std::string(kSteel) + ", resolution: " + std::to_string(dx) + ", box: {min: [" +
+         std::to_string(-flyerLength) + "], max: [0]}, velocity: [" + std::to_string(v0) +
+         "]}\n"
+         "  target: {material: " +
+         std::string(kSteel) + ", resolution: " + std::to_string(dx) + ", box: {min: [0], max: [" +
+         std::to_string(targetLength) + "]}}\n";
 }
 
 }  // namespace
@@ -46,7 +48,8 @@ TEST(ElasticWaves, LongitudinalSpeedWithinOnePercent) {
   auto solver = buildSolver<1>(test::deckFromText(impactDeck(0.02, 0.3, v0, dx)));
   solver.initialise();
   const double c = longitudinalSpeed(200e9, 0.3, 7850);
-  const std::size_t g1 = nearest(solver.particles(), 1, 0.05), g2 = nearest(solver.particles(), 1, 0.15);
+  const std::size_t g1 = nearest(solver.particles(), 1, 0.05),
+                    g2 = nearest(solver.particles(), 1, 0.15);
   const double x1 = solver.particles().x[g1][0], x2 = solver.particles().x[g2][0];
   const std::int64_t id1 = solver.particles().id[g1], id2 = solver.particles().id[g2];
   double t1 = -1, t2 = -1, prev = 0;

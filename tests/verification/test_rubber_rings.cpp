@@ -22,9 +22,11 @@ RingsResult collide(bool artificialStress) {
   ss << in.rdbuf();
   std::string deck = ss.str();
   // A coarser copy of the example: 1.25 mm particles, up to 1.4 ms (the rings have parted).
-  for (auto [from, to] : {std::pair<std::string, std::string>{"resolution: 1 mm", "resolution: 1.25 mm"},
-                          {"end_time: 2 ms", "end_time: 1.4 ms"},
-                          {"artificial_stress: 0.3", artificialStress ? "artificial_stress: 0.3" : "artificial_stress: 0"}}) {
+  for (auto [from, to] :
+       {std::pair<std::string, std::string>{"resolution: 1 mm", "resolution: 1.25 mm"},
+        {"end_time: 2 ms", "end_time: 1.4 ms"},
+        {"artificial_stress: 0.3",
+         artificialStress ? "artificial_stress: 0.3" : "artificial_stress: 0"}}) {
     const std::size_t k = deck.find(from);
     EXPECT_NE(k, std::string::npos) << "the example no longer contains '" << from << "'";
     if (k != std::string::npos) deck.replace(k, from.size(), to);

@@ -14,14 +14,19 @@ namespace {
 
 // Relative L1 density error over -0.4 <= x <= 0.4 for nLeft + nRight particles.
 double sodL1(int nLeft, int nRight) {
-  const std::string deck = "problem: sod\ndimension: 1\nend_time: 0.2 s\n"
+  const std::string deck =
+      "problem: sod\ndimension: 1\nend_time: 0.2 s\n"
       "bonded: [[left, right]]\n"
       "boundaries:\n  - {type: fixed, plane: x = -0.5}\n  - {type: fixed, plane: x = 0.5}\n"
       "bodies:\n"
       "  left: {material: {density: 1, eos: {type: ideal-gas, gamma: 1.4}}, internal_energy: 2.5,"
-      " resolution: " + std::to_string(0.5 / nLeft) + ", box: {min: [-0.5], max: [0]}}\n"
-      "  right: {material: {density: 0.125, eos: {type: ideal-gas, gamma: 1.4}}, internal_energy: 2.0,"
-      " resolution: " + std::to_string(0.5 / nRight) + ", box: {min: [0], max: [0.5]}}\n";
+      " resolution: " +
+      std::to_string(0.5 / nLeft) +
+      ", box: {min: [-0.5], max: [0]}}\n"
+      "  right: {material: {density: 0.125, eos: {type: ideal-gas, gamma: 1.4}}, internal_energy: "
+      "2.0,"
+      " resolution: " +
+      std::to_string(0.5 / nRight) + ", box: {min: [0], max: [0.5]}}\n";
   auto solver = buildSolver<1>(test::deckFromText(deck));
   solver.initialise();
   test::advanceTo(solver, 0.2);
@@ -42,8 +47,8 @@ double sodL1(int nLeft, int nRight) {
 }  // namespace
 
 TEST(Sod, DensityL1ErrorFallsWithResolution) {
-  const double coarse = sodL1(356, 44);   // 400 particles
-  const double fine = sodL1(1422, 178);   // 1600 particles
+  const double coarse = sodL1(356, 44);  // 400 particles
+  const double fine = sodL1(1422, 178);  // 1600 particles
   std::printf("Sod L1 density error: %.4f (400 particles), %.4f (1600 particles)\n", coarse, fine);
   EXPECT_LT(coarse, 0.03);
   EXPECT_LT(fine, coarse);
