@@ -181,6 +181,11 @@ void Solver<Dim>::rebuildNeighbours() {
   }
   p_.xBuild.assign(p_.x.begin(), p_.x.begin() + static_cast<std::ptrdiff_t>(p_.nReal));
   p_.hBuild.assign(p_.h.begin(), p_.h.begin() + static_cast<std::ptrdiff_t>(p_.nReal));
+  buildLists();
+}
+
+template <int Dim>
+void Solver<Dim>::buildLists() {
   buildGhosts();
   radius_.resize(p_.size());
   for (std::size_t i = 0; i < p_.size(); ++i)
@@ -198,11 +203,7 @@ void Solver<Dim>::restoreClock(double time, double dt, long steps, long lastSort
   const auto h = p_.h;
   std::copy(p_.xBuild.begin(), p_.xBuild.end(), p_.x.begin());
   std::copy(p_.hBuild.begin(), p_.hBuild.end(), p_.h.begin());
-  buildGhosts();
-  radius_.resize(p_.size());
-  for (std::size_t i = 0; i < p_.size(); ++i)
-    radius_[i] = 0.5 * Kernel<Dim>::kSupport * kSearchSkin * p_.h[i];
-  cells_.build(p_.x, radius_, p_.nReal, nl_);
+  buildLists();
   std::copy(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(p_.nReal), p_.x.begin());
   std::copy(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(p_.nReal), p_.h.begin());
   moveGhosts();

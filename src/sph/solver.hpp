@@ -96,6 +96,7 @@ class Solver {
   void sortParticles();
   bool needsRebuild() const;
   void rebuildNeighbours();
+  void buildLists();  // ghosts and neighbour lists from the current positions
   void buildGhosts();
   void moveGhosts();
   void refreshGhosts();
