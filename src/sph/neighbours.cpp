@@ -41,13 +41,15 @@ Grid<Dim> makeGrid(const std::vector<Vec<Dim>>& x, double cell) {
   Grid<Dim> g;
   Vec<Dim> lo = x.front(), hi = x.front();
   for (const auto& p : x) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  g.origin = lo;
   g.cell = cell;
   const double limit = 4.0 * static_cast<double>(x.size()) + 64.0;
   for (;;) {
+    // The origin sits on a multiple of the cell size, so grids of equal cell size coincide
+    // (the space-filling-curve sort and the search then see the same cells).
+    for (int d = 0; d < Dim; ++d) g.origin[d] = std::floor(lo[d] / g.cell) * g.cell;
     double cells = 1;
     for (int d = 0; d < Dim; ++d) {
-      g.n[d] = static_cast<std::int64_t>((hi[d] - lo[d]) / g.cell) + 1;
+      g.n[d] = static_cast<std::int64_t>((hi[d] - g.origin[d]) / g.cell) + 1;
       cells *= static_cast<double>(g.n[d]);
     }
     if (cells <= limit) return g;

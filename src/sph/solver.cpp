@@ -98,7 +98,9 @@ void Solver<Dim>::step() {
 
 template <int Dim>
 void Solver<Dim>::sortParticles() {
-  const double cell = 2.0 * p_.h[0];
+  // The search grid's cell: twice the largest search radius (see rebuildNeighbours).
+  const double hMax = *std::max_element(p_.h.begin(), p_.h.begin() + static_cast<std::ptrdiff_t>(p_.nReal));
+  const double cell = Kernel<Dim>::kSupport * kSearchSkin * hMax;
   const auto order = CellList<Dim>::mortonOrder(p_.x, p_.nReal, cell);
   auto permute = [&](auto& field) {
     if (field.size() < p_.nReal) return;
