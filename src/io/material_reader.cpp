@@ -1,5 +1,6 @@
 #include "io/material_reader.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -78,7 +79,7 @@ Eos readEos(const YamlReader& r, const YAML::Node& n, double rho0, const Elastic
          "unknown eos type '" + type + "' (known: linear, polynomial, mie-gruneisen, ideal-gas)");
 }
 
-Strength readStrength(const YamlReader& r, const YAML::Node& n, const Elastic& el) {
+Strength readStrength(const YamlReader& r, const YAML::Node& n, const Elastic& el, double rho0) {
   const std::string type = r.text(r.require(n, "type", "strength"), "strength type");
   if (type == "none") {
     r.allowKeys(n, {"type"}, "strength");
@@ -94,7 +95,31 @@ Strength readStrength(const YamlReader& r, const YAML::Node& n, const Elastic& e
     return VonMisesStrength{el.G, r.quantity(r.require(n, "yield_stress", "von-mises strength"),
                                              dim::pressure, "yield_stress", Range::positive())};
   }
-  r.fail(n["type"], "unknown strength type '" + type + "' (known: none, elastic, von-mises)");
+  if (type == "johnson-cook") {
+    r.allowKeys(n,
+                {"type", "a", "b", "n", "c", "m", "reference_strain_rate", "room_temperature",
+                 "melt_temperature", "taylor_quinney", "specific_heat"},
+                "johnson-cook strength");
+    JohnsonCookStrength jc;
+    jc.G = el.G;
+    jc.rho0 = rho0;
+    const std::string w = "johnson-cook strength";
+    jc.A = r.quantity(r.require(n, "a", w), dim::pressure, "a", Range::nonNegative());
+    jc.B = r.quantity(r.require(n, "b", w), dim::pressure, "b", Range::nonNegative());
+    jc.n = r.quantity(r.require(n, "n", w), dim::none, "n", Range{0.0, 2.0, true, false});
+    jc.C = r.quantity(n, "c", dim::none, Range::nonNegative(), 0.0);
+    jc.m = r.quantity(n, "m", dim::none, Range::positive(), 1.0);
+    jc.rate0 = r.quantity(n, "reference_strain_rate", dim::rate, Range::positive(), 1.0);
+    jc.Troom = r.quantity(n, "room_temperature", dim::temperature, Range::positive(), 300.0);
+    jc.Tmelt = r.quantity(r.require(n, "melt_temperature", w), dim::temperature, "melt_temperature",
+                          Range{jc.Troom, 1e5, true, false});
+    jc.beta = r.quantity(n, "taylor_quinney", dim::none, Range{0.0, 1.0}, 0.9);
+    jc.cp = r.quantity(n, "specific_heat", dim::specific_heat, Range::nonNegative(), 0.0);
+    if (jc.A + jc.B <= 0) r.fail(n, "johnson-cook strength needs a > 0 or b > 0");
+    return jc;
+  }
+  r.fail(n["type"],
+         "unknown strength type '" + type + "' (known: none, elastic, von-mises, johnson-cook)");
 }
 
 Failure readFailure(const YamlReader& r, const YAML::Node& n) {
@@ -112,7 +137,33 @@ Failure readFailure(const YamlReader& r, const YAML::Node& n) {
                        dim::energy_per_area, "fracture_energy", Range::positive());
     return c;
   }
-  r.fail(n["type"], "unknown failure type '" + type + "' (known: none, crack-softening)");
+  if (type == "johnson-cook") {
+    r.allowKeys(n,
+                {"type", "d1", "d2", "d3", "d4", "d5", "reference_strain_rate", "room_temperature",
+                 "melt_temperature", "triaxiality_cutoff"},
+                "johnson-cook failure");
+    JohnsonCookFailure f;
+    const std::string w = "johnson-cook failure";
+    f.D1 = r.quantity(r.require(n, "d1", w), dim::none, "d1");
+    f.D2 = r.quantity(r.require(n, "d2", w), dim::none, "d2", Range::nonNegative());
+    f.D3 = r.quantity(r.require(n, "d3", w), dim::none, "d3");
+    f.D4 = r.quantity(n, "d4", dim::none, {}, 0.0);
+    f.D5 = r.quantity(n, "d5", dim::none, {}, 0.0);
+    f.rate0 = r.quantity(n, "reference_strain_rate", dim::rate, Range::positive(), 1.0);
+    f.Troom = r.quantity(n, "room_temperature", dim::temperature, Range::positive(), 300.0);
+    f.Tmelt = r.quantity(n, "melt_temperature", dim::temperature, Range{f.Troom, 1e5, true, false},
+                         1800.0);
+    f.cutoff = r.quantity(n, "triaxiality_cutoff", dim::none, {}, -1.0 / 3.0);
+    if (f.D1 + f.D2 * std::exp(f.D3 * f.cutoff) <= 0 && f.D1 + f.D2 <= 0)
+      r.fail(n,
+             "johnson-cook failure strain d1 + d2 exp(d3 sigma*) must be positive "
+             "(got d1 = " +
+                 std::to_string(f.D1) + ", d2 = " + std::to_string(f.D2) + ")");
+    if (f.D2 == 0 && f.D1 <= 0) r.fail(n["d1"], "d1 must be > 0 when d2 = 0");
+    return f;
+  }
+  r.fail(n["type"],
+         "unknown failure type '" + type + "' (known: none, crack-softening, johnson-cook)");
 }
 
 // Merges the top-level blocks of `over` onto `base` (a preset), returning a new map.
@@ -168,7 +219,8 @@ Material readMaterial(const YamlReader& deck, const YAML::Node& node,
                       Range::positive());
   const Elastic el = spec["elastic"] ? readElastic(r, spec["elastic"]) : Elastic{};
   m.eos = readEos(r, r.require(spec, "eos", "material"), m.rho0, el);
-  m.strength = spec["strength"] ? readStrength(r, spec["strength"], el) : Strength{NoStrength{}};
+  m.strength =
+      spec["strength"] ? readStrength(r, spec["strength"], el, m.rho0) : Strength{NoStrength{}};
   m.failure = spec["failure"] ? readFailure(r, spec["failure"]) : Failure{NoFailure{}};
   if (std::holds_alternative<CrackSoftening>(m.failure) && m.bulkModulus() <= 0)
     r.fail(spec["failure"], "crack-softening needs a solid equation of state");

@@ -46,6 +46,12 @@ struct CrackSoftening {
   }
 };
 
-using Failure = std::variant<NoFailure, CrackSoftening>;
+}  // namespace shatter
+
+#include "material/johnson_cook.hpp"
+
+namespace shatter {
+
+using Failure = std::variant<NoFailure, CrackSoftening, JohnsonCookFailure>;
 
 }  // namespace shatter

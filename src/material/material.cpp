@@ -49,10 +49,31 @@ void applyCrack(const CrackSoftening& crack, const Material& mat, const PointKin
 
 }  // namespace
 
+// Johnson-Cook damage from this step's plastic strain; see johnson_cook.hpp.
+static void applyJohnsonCookDamage(const JohnsonCookFailure& f, const PointKinematics& k,
+                                   double dEpsP, PointState& s) {
+  if (s.damage < 1.0 && dEpsP > 0) {
+    const double q = vonMises(s.S);
+    const double triaxiality = q > 0 ? -s.p / q : 0.0;
+    if (triaxiality >= f.cutoff) {
+      const double T = s.temperature > 0 ? s.temperature : f.Troom;
+      const double epsF = f.failureStrain(triaxiality, equivalentStrainRate(k.D), T);
+      s.damage = epsF > 0 ? std::min(1.0, s.damage + dEpsP / epsF) : 1.0;
+    }
+  }
+  if (s.damage >= 1.0) {  // failed: no shear, no tension
+    s.S.setZero();
+    s.p = std::max(s.p, 0.0);
+  }
+}
+
 void Material::update(const PointKinematics& k, PointState& s) const {
+  const double epsBefore = s.eps_p;
   std::visit([&](const auto& m) { m.update(k, s); }, strength);
   s.p = evaluateEos(eos, k.rho * std::exp(s.history[kCrackOpening]), s.e).p;
   if (const auto* crack = std::get_if<CrackSoftening>(&failure)) applyCrack(*crack, *this, k, s);
+  if (const auto* jc = std::get_if<JohnsonCookFailure>(&failure))
+    applyJohnsonCookDamage(*jc, k, s.eps_p - epsBefore, s);
 }
 
 double Material::soundSpeed(double rho, const PointState& s) const {

@@ -53,6 +53,12 @@ static_assert(StrengthModel<NoStrength>);
 static_assert(StrengthModel<ElasticStrength>);
 static_assert(StrengthModel<VonMisesStrength>);
 
-using Strength = std::variant<NoStrength, ElasticStrength, VonMisesStrength>;
+}  // namespace shatter
+
+#include "material/johnson_cook.hpp"
+
+namespace shatter {
+
+using Strength = std::variant<NoStrength, ElasticStrength, VonMisesStrength, JohnsonCookStrength>;
 
 }  // namespace shatter

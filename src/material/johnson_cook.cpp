@@ -1,0 +1,46 @@
+#include "material/johnson_cook.hpp"
+
+#include "material/strength.hpp"
+
+namespace shatter {
+
+void JohnsonCookStrength::update(const PointKinematics& k, PointState& s) const {
+  s.S = jaumannTrial(s.S, k, G);
+  if (s.temperature == 0) s.temperature = Troom;  // a point that never saw a temperature
+  const double rate = equivalentStrainRate(k.D);
+  const double q = vonMises(s.S);
+  const double y0 = flowStress(s.eps_p, rate, s.temperature);
+  if (y0 <= 0) {  // molten
+    s.S.setZero();
+    return;
+  }
+  if (q <= y0) return;
+  // Radial return with hardening: solve q - 3 G dl - sigma_y(eps_p + dl) = 0 for dl by
+  // bisection-safeguarded Newton on [0, (q - y0) / 3G] (the residual changes sign there).
+  double lo = 0, hi = (q - y0) / (3 * G), dl = hi;
+  for (int it = 0; it < 60; ++it) {
+    const double eps = s.eps_p + dl;
+    const double g = q - 3 * G * dl - flowStress(eps, rate, s.temperature);
+    if (g > 0)
+      lo = dl;
+    else
+      hi = dl;
+    const double slope = B * n * std::pow(std::max(eps, 1e-12), n - 1) * rateFactor(rate) *
+                         thermalFactor(s.temperature);
+    double next = dl + g / (3 * G + slope);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - dl) <= 1e-14 * std::max(1e-3, s.eps_p)) {
+      dl = next;
+      break;
+    }
+    dl = next;
+  }
+  const double y = q - 3 * G * dl;
+  s.S *= y / q;
+  s.eps_p += dl;
+  if (cp > 0 && beta > 0) s.temperature += beta * y * dl / (rho0 * cp);
+}
+
+static_assert(StrengthModel<JohnsonCookStrength>);
+
+}  // namespace shatter
