@@ -118,8 +118,34 @@ Strength readStrength(const YamlReader& r, const YAML::Node& n, const Elastic& e
     if (jc.A + jc.B <= 0) r.fail(n, "johnson-cook strength needs a > 0 or b > 0");
     return jc;
   }
-  r.fail(n["type"],
-         "unknown strength type '" + type + "' (known: none, elastic, von-mises, johnson-cook)");
+  if (type == "jh2") {
+    r.allowKeys(n,
+                {"type", "a", "b", "c", "m", "n", "tension", "sfmax", "hel", "phel", "d1", "d2",
+                 "fracture_strain_min", "beta", "reference_strain_rate"},
+                "jh2 strength");
+    const std::string w = "jh2 strength";
+    JH2Strength j;
+    j.G = el.G;
+    j.rho0 = rho0;
+    j.A = r.quantity(r.require(n, "a", w), dim::none, "a", Range::positive());
+    j.B = r.quantity(r.require(n, "b", w), dim::none, "b", Range::nonNegative());
+    j.C = r.quantity(n, "c", dim::none, Range::nonNegative(), 0.0);
+    j.M = r.quantity(r.require(n, "m", w), dim::none, "m", Range::positive());
+    j.N = r.quantity(r.require(n, "n", w), dim::none, "n", Range::positive());
+    j.T = r.quantity(r.require(n, "tension", w), dim::pressure, "tension", Range::nonNegative());
+    j.sfmax = r.quantity(n, "sfmax", dim::none, Range::positive(), 1e30);
+    j.HEL = r.quantity(r.require(n, "hel", w), dim::pressure, "hel", Range::positive());
+    j.PHEL =
+        r.quantity(r.require(n, "phel", w), dim::pressure, "phel", Range{0.0, j.HEL, true, true});
+    j.D1 = r.quantity(r.require(n, "d1", w), dim::none, "d1", Range::positive());
+    j.D2 = r.quantity(r.require(n, "d2", w), dim::none, "d2", Range::nonNegative());
+    j.epsFMin = r.quantity(n, "fracture_strain_min", dim::none, Range::nonNegative(), 0.0);
+    j.beta = r.quantity(n, "beta", dim::none, Range{0.0, 1.0}, 1.0);
+    j.rate0 = r.quantity(n, "reference_strain_rate", dim::rate, Range::positive(), 1.0);
+    return j;
+  }
+  r.fail(n["type"], "unknown strength type '" + type +
+                        "' (known: none, elastic, von-mises, johnson-cook, jh2)");
 }
 
 Failure readFailure(const YamlReader& r, const YAML::Node& n) {
@@ -222,6 +248,10 @@ Material readMaterial(const YamlReader& deck, const YAML::Node& node,
   m.strength =
       spec["strength"] ? readStrength(r, spec["strength"], el, m.rho0) : Strength{NoStrength{}};
   m.failure = spec["failure"] ? readFailure(r, spec["failure"]) : Failure{NoFailure{}};
+  if (auto* jh2 = std::get_if<JH2Strength>(&m.strength)) {
+    jh2->K1 = m.bulkModulus();
+    if (jh2->K1 <= 0) r.fail(spec["eos"], "jh2 strength needs a solid equation of state (K1 > 0)");
+  }
   if (std::holds_alternative<CrackSoftening>(m.failure) && m.bulkModulus() <= 0)
     r.fail(spec["failure"], "crack-softening needs a solid equation of state");
   if (spec["citations"])

@@ -71,6 +71,10 @@ void Material::update(const PointKinematics& k, PointState& s) const {
   const double epsBefore = s.eps_p;
   std::visit([&](const auto& m) { m.update(k, s); }, strength);
   s.p = evaluateEos(eos, k.rho * std::exp(s.history[kCrackOpening]), s.e).p;
+  if (const auto* jh2 = std::get_if<JH2Strength>(&strength)) {
+    s.p += s.history[kBulkingPressure];
+    s.p = std::max(s.p, -jh2->T * (1.0 - s.damage));
+  }
   if (const auto* crack = std::get_if<CrackSoftening>(&failure)) applyCrack(*crack, *this, k, s);
   if (const auto* jc = std::get_if<JohnsonCookFailure>(&failure))
     applyJohnsonCookDamage(*jc, k, s.eps_p - epsBefore, s);

@@ -55,10 +55,12 @@ static_assert(StrengthModel<VonMisesStrength>);
 
 }  // namespace shatter
 
+#include "material/jh2.hpp"
 #include "material/johnson_cook.hpp"
 
 namespace shatter {
 
-using Strength = std::variant<NoStrength, ElasticStrength, VonMisesStrength, JohnsonCookStrength>;
+using Strength =
+    std::variant<NoStrength, ElasticStrength, VonMisesStrength, JohnsonCookStrength, JH2Strength>;
 
 }  // namespace shatter
