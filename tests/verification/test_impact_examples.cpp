@@ -1,0 +1,72 @@
+// The material examples run in the SPH solver: stable, conserving momentum and energy, and doing
+// what they show (coarser, shorter copies of examples/*.yaml).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "support/deck.hpp"
+
+using namespace shatter;
+
+namespace {
+
+std::string example(const std::string& name,
+                    std::initializer_list<std::pair<std::string, std::string>> edits) {
+  std::ifstream in(std::string(SHATTER_SOURCE_DIR) + "/examples/" + name);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string deck = ss.str();
+  for (const auto& [from, to] : edits) {
+    const std::size_t k = deck.find(from);
+    EXPECT_NE(k, std::string::npos) << name << " no longer contains '" << from << "'";
+    if (k != std::string::npos) deck.replace(k, from.size(), to);
+  }
+  return deck;
+}
+
+}  // namespace
+
+TEST(ImpactExamples, SteelSphereIntoAluminaIsStableAndConservative) {
+  const Config cfg = test::deckFromText(example(
+      "steel-sphere-into-alumina.yaml",
+      {{"end_time: 12 us", "end_time: 5 us"}, {"resolution: 0.2 mm", "resolution: 0.4 mm"},
+       {"resolution: 0.2 mm", "resolution: 0.4 mm"}}));
+  auto solver = buildSolver<2>(cfg);
+  solver.initialise();
+  const auto t0 = solver.totals();
+  test::advanceTo(solver, cfg.endTime);
+  const auto t = solver.totals();
+  const double e0 = t0.kinetic + t0.internal;
+  EXPECT_LT((t.momentum - t0.momentum).norm() / t0.momentumScale, 1e-12);
+  EXPECT_LT(std::abs(t.kinetic + t.internal - e0) / e0, 5e-3);
+  const auto& p = solver.particles();
+  double damaged = 0, tile = 0, sphereMomentum = 0, sphereMass = 0;
+  for (std::size_t i = 0; i < p.nReal; ++i) {
+    if (p.body[i] == 1) tile += 1, damaged += p.state[i].damage > 0.99;
+    if (p.body[i] == 0) sphereMomentum += p.m[i] * p.v[i][1], sphereMass += p.m[i];
+  }
+  EXPECT_GT(damaged / tile, 0.01);                     // the tile comminutes under the sphere
+  EXPECT_GT(sphereMomentum / sphereMass, -0.9 * 800);  // and slows the sphere
+}
+
+TEST(ImpactExamples, TaylorBarMushroomsAndHeats) {
+  const Config cfg = test::deckFromText(example(
+      "taylor-bar-copper.yaml",
+      {{"end_time: 60 us", "end_time: 30 us"}, {"resolution: 0.25 mm", "resolution: 0.5 mm"}}));
+  auto solver = buildSolver<2>(cfg);
+  solver.initialise();
+  test::advanceTo(solver, cfg.endTime);
+  const auto& p = solver.particles();
+  double top = 0, widest = 0, maxEps = 0, maxT = 0;
+  for (std::size_t i = 0; i < p.nReal; ++i) {
+    top = std::max(top, p.x[i][1]);
+    if (p.x[i][1] < 2e-3) widest = std::max(widest, std::abs(p.x[i][0]));
+    maxEps = std::max(maxEps, p.state[i].eps_p);
+    maxT = std::max(maxT, p.state[i].temperature);
+  }
+  EXPECT_LT(top, 0.9 * 25.4e-3);  // shortened
+  EXPECT_GT(widest, 1.2 * 3.8e-3);  // mushroomed foot
+  EXPECT_GT(maxEps, 0.3);
+  EXPECT_GT(maxT, 294 + 20);  // adiabatic heating at the foot
+}
