@@ -2,6 +2,8 @@
 // collision (no boundaries, no failure).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "support/deck.hpp"
 
 using namespace shatter;
@@ -41,6 +43,8 @@ TEST(Conservation, MomentumAndEnergyInAnElasticImpact) {
   // The ball must actually have hit the plate: kinetic energy went into strain energy.
   const auto t = solver.totals();
   EXPECT_GT(t.internal, 0.05 * e0);
+  std::printf("elastic impact: worst relative momentum error %.2e, energy error %.2e\n",
+              worstMomentum, worstEnergy);
   EXPECT_LT(worstMomentum, 1e-12);
   EXPECT_LT(worstEnergy, 5e-3);
 }

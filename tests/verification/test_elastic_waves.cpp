@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "support/deck.hpp"
 
@@ -66,6 +67,7 @@ TEST(ElasticWaves, LongitudinalSpeedWithinOnePercent) {
   ASSERT_GT(t1, 0);
   ASSERT_GT(t2, 0);
   const double measured = (x2 - x1) / (t2 - t1);
+  std::printf("1D bar: wave speed %.1f m/s, sqrt((K + 4G/3)/rho) = %.1f m/s\n", measured, c);
   EXPECT_NEAR(measured / c, 1.0, 0.01) << "measured " << measured << " m/s, expected " << c;
 }
 
@@ -80,6 +82,8 @@ TEST(ElasticWaves, SymmetricPlateImpact) {
   const auto& p = solver.particles();
   const std::size_t i = nearest(p, 1, 0.01);
   const double expectedStress = 7850 * c * v0 / 2;  // compressive
+  std::printf("plate impact: v = %.3f m/s (v0/2 = %.1f), stress %.4f GPa (rho c v0/2 = %.4f GPa)\n",
+              p.v[i][0], v0 / 2, -p.state[i].sigma()(0, 0) * 1e-9, expectedStress * 1e-9);
   EXPECT_NEAR(p.v[i][0] / (v0 / 2), 1.0, 0.01);
   EXPECT_NEAR(-p.state[i].sigma()(0, 0) / expectedStress, 1.0, 0.02);
 }

@@ -28,10 +28,10 @@ std::string example(const std::string& name,
 }  // namespace
 
 TEST(ImpactExamples, SteelSphereIntoAluminaIsStableAndConservative) {
-  const Config cfg = test::deckFromText(example(
-      "steel-sphere-into-alumina.yaml",
-      {{"end_time: 12 us", "end_time: 5 us"}, {"resolution: 0.2 mm", "resolution: 0.4 mm"},
-       {"resolution: 0.2 mm", "resolution: 0.4 mm"}}));
+  const Config cfg = test::deckFromText(
+      example("steel-sphere-into-alumina.yaml", {{"end_time: 12 us", "end_time: 5 us"},
+                                                 {"resolution: 0.2 mm", "resolution: 0.4 mm"},
+                                                 {"resolution: 0.2 mm", "resolution: 0.4 mm"}}));
   auto solver = buildSolver<2>(cfg);
   solver.initialise();
   const auto t0 = solver.totals();
@@ -65,7 +65,7 @@ TEST(ImpactExamples, TaylorBarMushroomsAndHeats) {
     maxEps = std::max(maxEps, p.state[i].eps_p);
     maxT = std::max(maxT, p.state[i].temperature);
   }
-  EXPECT_LT(top, 0.9 * 25.4e-3);  // shortened
+  EXPECT_LT(top, 0.9 * 25.4e-3);    // shortened
   EXPECT_GT(widest, 1.2 * 3.8e-3);  // mushroomed foot
   EXPECT_GT(maxEps, 0.3);
   EXPECT_GT(maxT, 294 + 20);  // adiabatic heating at the foot
