@@ -58,7 +58,7 @@ void Solver<Dim>::initialise() {
   p_.gradV.assign(p_.nReal, Mat<Dim>::Zero());
   p_.muMax.assign(p_.nReal, 0.0);
   evaluate(0.0);
-  dt_ = stableStep();
+  dt_ = dtReference_ = stableStep();
 }
 
 template <int Dim>
@@ -87,9 +87,11 @@ void Solver<Dim>::step() {
   ++steps_;
   checkState();
   const double next = stableStep();
-  if (next < 1e-6 * dt) {
+  // Collapse: the stable step fell by 10^4 from its start (or last resume) value.
+  if (next < 1e-4 * dtReference_) {
     std::ostringstream msg;
-    msg << "time step collapsed from " << dt << " s to " << next << " s at t = " << time_ << " s";
+    msg << "time step collapsed from " << dtReference_ << " s to " << next << " s at t = " << time_
+        << " s";
     throw InstabilityError(msg.str());
   }
   dt_ = next;
@@ -99,7 +101,8 @@ void Solver<Dim>::step() {
 template <int Dim>
 void Solver<Dim>::sortParticles() {
   // The search grid's cell: twice the largest search radius (see rebuildNeighbours).
-  const double hMax = *std::max_element(p_.h.begin(), p_.h.begin() + static_cast<std::ptrdiff_t>(p_.nReal));
+  const double hMax =
+      *std::max_element(p_.h.begin(), p_.h.begin() + static_cast<std::ptrdiff_t>(p_.nReal));
   const double cell = Kernel<Dim>::kSupport * kSearchSkin * hMax;
   const auto order = CellList<Dim>::mortonOrder(p_.x, p_.nReal, cell);
   auto permute = [&](auto& field) {
@@ -197,7 +200,7 @@ void Solver<Dim>::buildLists() {
 
 template <int Dim>
 void Solver<Dim>::restoreClock(double time, double dt, long steps, long lastSort) {
-  time_ = time, dt_ = dt, steps_ = steps, lastSort_ = lastSort;
+  time_ = time, dt_ = dtReference_ = dt, steps_ = steps, lastSort_ = lastSort;
   p_.gradV.assign(p_.nReal, Mat<Dim>::Zero());
   p_.muMax.assign(p_.nReal, 0.0);
   // The lists depend only on the build positions and smoothing lengths: rebuild them from those.

@@ -126,6 +126,7 @@ class Solver {
   std::vector<Mat<Dim>> sigmaRho2_;        // sigma / rho^2 per particle (forces)
   std::vector<Mat<Dim>> compressiveRho2_;  // its negative (compressive) part, for contact
   double time_ = 0, dt_ = 0;
+  double dtReference_ = 0;  // stable step at the start, for the collapse check
   long steps_ = 0;
   long lastSort_ = -1;  // step of the last space-filling-curve sort
   PhaseTimes times_;
