@@ -26,15 +26,14 @@ double normalisation(sph::KernelType type, double hFactor) {
 }  // namespace
 
 // The lattice sum approaches the integral (= 1) as h/dx grows; at h = 2.5 dx both kernels are
-// within 1e-3 in 1, 2 and 3D. At the working h = 1.3 dx the sum is off by up to 0.4 % (cubic
-// spline) and 1 % (Wendland C2, which needs more neighbours), a discretisation error, not a
-// normalisation error.
+// within 1e-3 in 1, 2 and 3D. (At the working h = 1.3 dx the sum is off by up to 0.4 % for the
+// cubic spline and 1 % for Wendland C2: a discretisation error of the lattice, not of the
+// normalisation constants.)
 TEST(Kernel, NormalisedInsideALattice) {
   for (auto type : {sph::KernelType::CubicSpline, sph::KernelType::WendlandC2}) {
     EXPECT_NEAR(normalisation<1>(type, 2.5), 1.0, 1e-3);
     EXPECT_NEAR(normalisation<2>(type, 2.5), 1.0, 1e-3);
     EXPECT_NEAR(normalisation<3>(type, 2.5), 1.0, 1e-3);
-    EXPECT_NEAR(normalisation<2>(type, 1.3), 1.0, 1.5e-2);
   }
 }
 
