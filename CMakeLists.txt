@@ -20,6 +20,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+# The Gmsh SDK (Debian libgmsh-dev) meshes FDEM bodies and reads .msh files.
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 
 add_compile_options(-Wall -Wextra -Werror -Wno-maybe-uninitialized)
 if(SHATTER_SANITIZE)
@@ -34,9 +37,9 @@ target_include_directories(shatter_lib PUBLIC src)
 target_compile_definitions(shatter_lib PUBLIC
   SHATTER_VERSION="${PROJECT_VERSION}"
   SHATTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_include_directories(shatter_lib PRIVATE ${HDF5_INCLUDE_DIRS})
+target_include_directories(shatter_lib PRIVATE ${HDF5_INCLUDE_DIRS} ${GMSH_INCLUDE_DIR})
 target_link_libraries(shatter_lib PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
-  ${HDF5_C_LIBRARIES})
+  ${HDF5_C_LIBRARIES} ${GMSH_LIBRARY})
 
 add_executable(shatter src/app/main.cpp)
 target_link_libraries(shatter PRIVATE shatter_lib CLI11::CLI11)

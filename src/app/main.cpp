@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // The `shatter` command line: run a deck, check a deck, print the version.
+#include <yaml-cpp/exceptions.h>
+
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <thread>
 
 #include "core/error.hpp"
 #include "core/units.hpp"
@@ -20,8 +23,11 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run a deck");
   run->add_option("deck", deck, "deck file (YAML)")->required();
   run->add_option("--out", outDir, "output folder (default runs/<problem>)");
+  // 4 threads per core at most: more only oversubscribes the machine.
+  const unsigned cores = std::thread::hardware_concurrency();
+  const int maxThreads = cores > 0 ? static_cast<int>(4 * cores) : 1024;
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, maxThreads));
   run->add_flag("--force", force, "replace an existing output folder");
   run->add_option("--resume", resumeDir,
                   "continue the run in this folder from its last checkpoint");
@@ -105,6 +111,13 @@ int main(int argc, char** argv) {
     return shatter::runDeck(cfg, opt);
   } catch (const shatter::InputError& e) {
     std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const YAML::Exception& e) {
+    // The readers check each node's kind before using it; this names the place if one slipped.
+    std::cerr << "error: " << (*mtest ? mt.material : *check ? checkDeck : deck);
+    if (!e.mark.is_null()) std::cerr << ':' << e.mark.line + 1 << ':' << e.mark.column + 1;
+    std::cerr << ": a value of the wrong kind here (a single value, list or map where another "
+                 "belongs)\n";
     return 2;
   } catch (const shatter::OutputError& e) {
     std::cerr << "error: " << e.what() << '\n';

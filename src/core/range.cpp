@@ -6,6 +6,12 @@
 
 namespace shatter {
 
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 std::string Range::str() const {
   std::ostringstream s;
   const bool hasLo = std::isfinite(lo), hasHi = std::isfinite(hi);

@@ -6,6 +6,9 @@
 
 namespace shatter {
 
+// `v` with 6 significant digits, as printf's %g writes it: "1e+308", not 309 digits.
+std::string formatNumber(double v);
+
 struct Range {
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();

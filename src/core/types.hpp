@@ -9,6 +9,7 @@ template <int Dim>
 using Vec = Eigen::Matrix<double, Dim, 1>;
 template <int Dim>
 using Mat = Eigen::Matrix<double, Dim, Dim>;
+using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 

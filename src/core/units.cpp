@@ -84,6 +84,7 @@ constexpr UnitDef kUnits[] = {
     {"J", 1.0, dim::energy}, {"kJ", 1e3, dim::energy}, {"MJ", 1e6, dim::energy},
     {"W", 1.0, kPower}, {"K", 1.0, dim::temperature},
     {"Hz", 1.0, dim::rate}, {"kHz", 1e3, dim::rate}, {"MHz", 1e6, dim::rate},
+    {"rad", 1.0, dim::none}, {"deg", 0.017453292519943295, dim::none},
 };
 // clang-format on
 
@@ -110,6 +111,17 @@ bool isDigit(char c) {
 // Unit names are ASCII letters plus any non-ASCII bytes (UTF-8 micro signs).
 bool isUnitChar(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || static_cast<unsigned char>(c) >= 0x80;
+}
+
+// Parentheses nest at most this deep: the parser recurses once per level.
+constexpr int kMaxDepth = 64;
+// Largest magnitude of a dimension exponent (m^1000 is already far beyond any physical unit).
+constexpr int kMaxExponent = 1000;
+
+bool exponentsWithin(const Dimension& d, long limit) {
+  for (const long e : {d.mass, d.length, d.time, d.temperature})
+    if (e > limit || e < -limit) return false;
+  return true;
 }
 
 std::string describeChar(char c) {
@@ -143,7 +155,9 @@ class Parser {
       r.unit = text_.substr(r.unitBegin, end - r.unitBegin);
     }
     r.quantity = {number * unit.value, unit.dim};
-    if (!std::isfinite(r.quantity.value)) fail("value out of range", 0);
+    if (!std::isfinite(r.quantity.value)) fail("value out of range (overflows a double)", 0);
+    if (number != 0 && !std::isnormal(r.quantity.value))
+      fail("value out of range (below a double's normal range)", 0);
     return r;
   }
 
@@ -188,7 +202,8 @@ class Parser {
     const char* first = text_.data() + digitsBegin;
     const char* last = text_.data() + pos_;
     const auto [ptr, ec] = std::from_chars(first, last, value);
-    if (ec == std::errc::result_out_of_range) fail("number out of range", start);
+    if (ec == std::errc::result_out_of_range)
+      fail("number out of range (beyond a double's normal range)", start);
     if (ec != std::errc() || ptr != last) fail("malformed number", start);
     return negative ? -value : value;
   }
@@ -217,9 +232,11 @@ class Parser {
       } else if (!first && !spaced) {
         fail(describeChar(c), pos_);
       }
+      const std::size_t factorBegin = pos_;
       const Quantity f = parseFactor(depth);
       acc.value = divide ? acc.value / f.value : acc.value * f.value;
       acc.dim = divide ? acc.dim / f.dim : acc.dim * f.dim;
+      checkUnit(acc, factorBegin);
       first = false;
     }
     if (first) fail("expected a unit", pos_);
@@ -238,15 +255,27 @@ class Parser {
     int k = 0;
     const auto [ptr, ec] = std::from_chars(first, text_.data() + pos_, k);
     if (ec != std::errc() || std::abs(k) > 100) fail("exponent out of range", start);
+    if (k != 0 && !exponentsWithin(q.dim, kMaxExponent / std::abs(k)))
+      fail("exponent out of range", start);
     q.value = std::pow(q.value, static_cast<double>(k));
     q.dim = q.dim.pow(k);
+    checkUnit(q, start);
     return q;
+  }
+
+  // A unit's factor stays a finite, non-zero double and its exponents stay small, so that no
+  // later step divides by zero or overflows an int.
+  void checkUnit(const Quantity& q, std::size_t at) const {
+    if (!std::isfinite(q.value) || q.value == 0) fail("unit out of the range of a double", at);
+    if (!exponentsWithin(q.dim, kMaxExponent)) fail("exponent out of range", at);
   }
 
   // unit-name | '(' expr ')'
   Quantity parseAtom(int depth) {
     if (peek() == '(') {
       const std::size_t open = pos_++;
+      if (depth + 1 > kMaxDepth)
+        fail("parentheses nested deeper than " + std::to_string(kMaxDepth) + " levels", open);
       const Quantity q = parseExpr(depth + 1);
       if (peek() != ')') fail("missing ')' for this '('", open);
       ++pos_;

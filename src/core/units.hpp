@@ -48,6 +48,9 @@ struct UnitError : std::runtime_error {
 // and exponent. A unit expression is a sequence of factors joined by '*', '.', whitespace
 // (multiplication) or '/' (division by the next factor only); it may start with '/'. A factor is
 // a unit name or a parenthesised unit expression, optionally followed by '^N' or '^-N'.
+// Parentheses nest at most 64 deep and dimension exponents stay within +-1000. The number, every
+// unit factor and the value are finite doubles, and a non-zero value is a normal double: "1e400",
+// "1e300 km^100" and "1e-300 nm^10" are refused ("inf" and "nan" are not numbers).
 Quantity parseQuantity(std::string_view text);
 
 // Parses and checks the dimension; a bare number (no unit) is accepted for any expected dimension

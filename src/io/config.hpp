@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/types.hpp"
+#include "fdem/options.hpp"
 #include "material/material.hpp"
 #include "sph/solver.hpp"
 
@@ -36,6 +37,8 @@ struct BodyConfig {
   double resolution = 0;  // particle spacing, m
   Vec3 velocity = Vec3::Zero();
   double internalEnergy = 0;  // initial specific internal energy, J/kg
+  fdem::MeshSpec mesh;        // an FDEM body's mesh (`mesh:`); resolution is its element size
+  fdem::CrackSpec cracks;     // an FDEM body's pre-existing cracks (`cracks:`)
   SourceLocation where;
 };
 
@@ -85,6 +88,7 @@ struct Config {
   bool axisymmetric = false;
   double endTime = 0;
   sph::Options sph;
+  fdem::Options fdem;
   std::vector<Material> materials;
   std::vector<BodyConfig> bodies;
   std::vector<BoundaryConfig> boundaries;

@@ -7,12 +7,16 @@
 #include <sstream>
 
 #include "io/config.hpp"
+#include "io/fdem_deck.hpp"
 #include "io/material_reader.hpp"
+#include "io/output_folder.hpp"
 #include "sim/solver_registry.hpp"
 
 namespace shatter {
 
 namespace {
+
+constexpr double kMaxFrames = 1e5;  // frames an output interval may ask for
 
 int axisIndex(const YamlReader& r, const YAML::Node& node, const std::string& letter,
               int dimension) {
@@ -69,7 +73,7 @@ ShapeSpec readShape(const YamlReader& r, const YAML::Node& body, int dimension,
 void checkRadius(const YamlReader& r, const YAML::Node& body, const ShapeSpec& shape,
                  const std::string& name) {
   auto refuse = [&](const YAML::Node& at, double radius) {
-    r.fail(at, "body '" + name + "' reaches negative radius r = " + std::to_string(radius) +
+    r.fail(at, "body '" + name + "' reaches negative radius r = " + formatNumber(radius) +
                    " m: an axisymmetric body lies at r = x >= 0");
   };
   if (const auto* b = std::get_if<BoxSpec>(&shape); b && b->lo[0] < 0)
@@ -144,19 +148,16 @@ Config readDeck(const std::string& path) {
     ss << in.rdbuf();
     cfg.deckText = ss.str();
   }
-  YAML::Node root;
-  try {
-    root = YAML::Load(cfg.deckText);
-  } catch (const YAML::Exception& e) {
-    throw InputError("YAML syntax: " + e.msg, {path, e.mark.line + 1, e.mark.column + 1});
-  }
+  const YAML::Node root = loadYaml(cfg.deckText, path);
   const YamlReader r(path);
   if (!root.IsMap()) throw InputError("a deck must be a map of keys", {path, 1, 1});
   r.allowKeys(root,
               {"problem", "description", "dimension", "end_time", "bodies", "boundaries", "gauges",
-               "output", "checkpoint", "sph", "analysis", "bonded", "detonation"},
+               "output", "checkpoint", "sph", "fdem", "analysis", "bonded", "detonation"},
               "the deck");
   cfg.problem = root["problem"] ? r.text(root["problem"], "problem") : "unnamed";
+  if (const std::string why = whyNotFolderName(cfg.problem); !why.empty())
+    r.fail(root["problem"], "problem names the output folder runs/<problem>: " + why);
   const YAML::Node dimNode = r.require(root, "dimension", "the deck");
   const std::string dimText = r.text(dimNode, "dimension");
   if (dimText != "1" && dimText != "2" && dimText != "3" && dimText != "axisymmetric")
@@ -168,6 +169,7 @@ Config readDeck(const std::string& path) {
       r.quantity(r.require(root, "end_time", "the deck"), dim::time, "end_time", Range::positive());
   if (root["sph"]) readSph(r, root["sph"], cfg.sph);
   cfg.sph.axisymmetric = cfg.axisymmetric;
+  if (root["fdem"]) readFdemOptions(r, root["fdem"], cfg.fdem);
 
   const YAML::Node bodies = r.require(root, "bodies", "the deck");
   if (!bodies.IsMap() || bodies.size() == 0) r.fail(bodies, "bodies must be a map of named bodies");
@@ -175,12 +177,12 @@ Config readDeck(const std::string& path) {
   std::map<std::string, int> materialIndex;
   for (const auto& kv : bodies) {
     BodyConfig b;
-    b.name = kv.first.as<std::string>();
+    b.name = kv.first.Scalar();
     const YAML::Node n = kv.second;
     b.where = r.where(kv.first);
     r.allowKeys(n,
                 {"material", "solver", "resolution", "box", "sphere", "cylinder", "velocity",
-                 "internal_energy"},
+                 "internal_energy", "mesh", "cracks"},
                 "body '" + b.name + "'");
     const YAML::Node matNode = r.require(n, "material", "body '" + b.name + "'");
     const std::string key = matNode.IsScalar() ? matNode.Scalar() : YAML::Dump(matNode);
@@ -190,10 +192,11 @@ Config readDeck(const std::string& path) {
       // The preset file, whose text the deck hash covers (a checkpoint of another preset is
       // refused on resume).
       const YAML::Node presetNode = matNode.IsScalar() ? matNode : matNode["preset"];
+      std::error_code unreadable;  // e.g. a name too long for the file system: refused below
       if (presetNode && presetNode.IsScalar())
         for (const auto& f : folders)
           if (const auto file = std::filesystem::path(f) / (presetNode.Scalar() + ".yaml");
-              std::filesystem::exists(file)) {
+              std::filesystem::exists(file, unreadable)) {
             cfg.presetFiles.push_back(file.string());
             break;
           }
@@ -213,6 +216,7 @@ Config readDeck(const std::string& path) {
     if (n["velocity"]) b.velocity = r.vector(n["velocity"], D, dim::velocity, "velocity");
     b.internalEnergy =
         r.quantity(n, "internal_energy", dim::specific_energy, Range::nonNegative(), 0.0);
+    readFdemBody(r, n, b);
     cfg.bodies.push_back(b);
   }
 
@@ -302,7 +306,7 @@ Config readDeck(const std::string& path) {
     if (!gs.IsMap()) r.fail(gs, "gauges must be a map of named gauges");
     for (const auto& kv : gs) {
       GaugeConfig g;
-      g.name = kv.first.as<std::string>();
+      g.name = kv.first.Scalar();
       const YAML::Node n = kv.second;
       r.allowKeys(n, {"type", "body", "between", "at"}, "gauge '" + g.name + "'");
       const std::string type = r.text(r.require(n, "type", "gauge"), "gauge type");
@@ -339,8 +343,17 @@ Config readDeck(const std::string& path) {
   if (const auto o = root["output"]) {
     r.allowKeys(o, {"every", "fields"}, "output");
     cfg.outputEvery = r.quantity(o, "every", dim::time, Range::nonNegative(), 0.0);
+    // One frame per interval: beyond 10^5 frames a run only fills the disk, and an interval far
+    // below the time steps never advances its schedule.
+    if (cfg.outputEvery > 0 && cfg.outputEvery < cfg.endTime / kMaxFrames) {
+      std::ostringstream s;
+      s << "output every " << cfg.outputEvery << " s writes more than " << kMaxFrames
+        << " frames before end_time = " << cfg.endTime << " s; choose every >= end_time / "
+        << kMaxFrames;
+      r.fail(o["every"], s.str());
+    }
     if (o["fields"]) {
-      for (const auto& f : o["fields"]) {
+      for (const auto& f : r.list(o["fields"], "fields")) {
         const std::string name = r.text(f, "field");
         // A field must be published by at least one of the deck's solvers.
         std::vector<std::string> known;

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "core/paths.hpp"
+#include "io/output_folder.hpp"
 
 namespace shatter {
 
@@ -244,7 +245,7 @@ Failure readFailure(const YamlReader& r, const YAML::Node& n) {
       r.fail(n,
              "johnson-cook failure strain d1 + d2 exp(d3 sigma*) must be positive "
              "(got d1 = " +
-                 std::to_string(f.D1) + ", d2 = " + std::to_string(f.D2) + ")");
+                 formatNumber(f.D1) + ", d2 = " + formatNumber(f.D2) + ")");
     if (f.D2 == 0 && f.D1 <= 0) r.fail(n["d1"], "d1 must be > 0 when d2 = 0");
     return f;
   }
@@ -252,11 +253,37 @@ Failure readFailure(const YamlReader& r, const YAML::Node& n) {
          "unknown failure type '" + type + "' (known: none, crack-softening, johnson-cook)");
 }
 
+JointProperties readJoints(const YamlReader& r, const YAML::Node& n) {
+  auto keys = keysOf(JointProperties::kParameters);
+  keys.push_back("softening");
+  r.allowKeys(n, keys, "joints");
+  JointProperties j;
+  readTable(r, n, "joints", JointProperties::kParameters, j);
+  auto oneOf = [&](const char* energy, const char* opening) {
+    if (n[energy] && n[opening])
+      r.fail(n[opening], std::string("give either ") + energy + " or " + opening);
+    if (!n[energy] && !n[opening])
+      r.fail(n, std::string("joints need ") + energy + " or " + opening);
+  };
+  oneOf("fracture_energy", "max_opening");
+  oneOf("shear_fracture_energy", "max_slip");
+  if (const YAML::Node s = n["softening"]) {
+    const std::string shape = r.text(s, "softening");
+    if (shape == "linear")
+      j.shape = SofteningShape::Linear;
+    else if (shape == "munjiza")
+      j.shape = SofteningShape::Munjiza;
+    else
+      r.fail(s, "unknown softening '" + shape + "' (known: linear, munjiza)");
+  }
+  return j;
+}
+
 // Merges the top-level blocks of `over` onto `base` (a preset), returning a new map.
 YAML::Node overlay(const YAML::Node& base, const YAML::Node& over) {
   YAML::Node out = YAML::Clone(base);
   for (const auto& kv : over)
-    if (kv.first.as<std::string>() != "preset") out[kv.first.as<std::string>()] = kv.second;
+    if (kv.first.Scalar() != "preset") out[kv.first.Scalar()] = kv.second;
   return out;
 }
 
@@ -270,9 +297,12 @@ Material readMaterial(const YamlReader& deck, const YAML::Node& node,
   if (node.IsScalar() || (node.IsMap() && node["preset"])) {
     const YAML::Node nameNode = node.IsScalar() ? node : node["preset"];
     presetName = deck.text(nameNode, "material preset");
+    if (const std::string why = whyNotFolderName(presetName); !why.empty())
+      deck.fail(nameNode, "a material preset is a file name in the preset folders: " + why);
     std::string path;
+    std::error_code unreadable;  // an unreadable folder holds no preset
     for (const auto& f : folders)
-      if (fs::exists(fs::path(f) / (presetName + ".yaml"))) {
+      if (fs::exists(fs::path(f) / (presetName + ".yaml"), unreadable)) {
         path = (fs::path(f) / (presetName + ".yaml")).string();
         break;
       }
@@ -282,12 +312,8 @@ Material readMaterial(const YamlReader& deck, const YAML::Node& node,
       deck.fail(nameNode, "unknown material '" + presetName + "': no " + presetName +
                               ".yaml in the preset folders:" + list);
     }
-    YAML::Node preset;
-    try {
-      preset = YAML::LoadFile(path);
-    } catch (const YAML::Exception& e) {
-      throw InputError(e.msg, {path, e.mark.line + 1, e.mark.column + 1});
-    }
+    const YAML::Node preset = loadYamlFile(path);
+    if (!preset.IsMap()) throw InputError("a material preset must be a map of keys", {path, 1, 1});
     if (node.IsScalar()) {
       r = YamlReader(path);
       spec = preset;
@@ -297,7 +323,7 @@ Material readMaterial(const YamlReader& deck, const YAML::Node& node,
   }
   r.allowKeys(spec,
               {"name", "preset", "description", "density", "elastic", "eos", "strength", "failure",
-               "citations"},
+               "joints", "citations"},
               "material");
   Material m;
   m.name = spec["name"] ? r.text(spec["name"], "name") : presetName;
@@ -320,8 +346,10 @@ Material readMaterial(const YamlReader& deck, const YAML::Node& node,
     r.fail(spec, "its eos, strength and failure models need " +
                      std::to_string(m.historySlotsNeeded()) + " history slots; a point holds " +
                      std::to_string(kHistoryCapacity));
+  if (spec["joints"]) m.joints = readJoints(r, spec["joints"]);
   if (spec["citations"])
-    for (const auto& c : spec["citations"]) m.citations.push_back(r.text(c, "citation"));
+    for (const auto& c : r.list(spec["citations"], "citations"))
+      m.citations.push_back(r.text(c, "citation"));
   return m;
 }
 

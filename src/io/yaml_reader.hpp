@@ -15,6 +15,18 @@
 
 namespace shatter {
 
+// Maps and lists nest at most this deep in a deck or a material file.
+inline constexpr int kMaxYamlDepth = 64;
+
+// Parses YAML `text` read from `file` (named in messages). A syntax error, nesting deeper than
+// kMaxYamlDepth, a key that is not a single value, a duplicate key and aliases that expand to an
+// unreasonable size are InputErrors at file:line:col; no yaml-cpp exception escapes.
+YAML::Node loadYaml(const std::string& text, const std::string& file);
+// As loadYaml, for the contents of file `path` (an unreadable file is an InputError).
+YAML::Node loadYamlFile(const std::string& path);
+
+// Reads checked values from the nodes of one file; every accessor refuses a node of the wrong
+// kind (a single value where a map or list belongs, or the reverse) with a message at its place.
 class YamlReader {
  public:
   explicit YamlReader(std::string file) : file_(std::move(file)) {}
@@ -28,7 +40,10 @@ class YamlReader {
                  const std::string& what) const;
   void allowKeys(const YAML::Node& node, const std::vector<const char*>& allowed,
                  const std::string& what) const;
+  // The value of `key` in `map`; requires `map` to be a map and the key to be there.
   YAML::Node require(const YAML::Node& map, const char* key, const std::string& what) const;
+  // `node`, required to be a list.
+  YAML::Node list(const YAML::Node& node, const std::string& what) const;
 
   std::string text(const YAML::Node& node, const std::string& what) const;
   // A quantity with units, as a scalar or as {value: ..., source: ...}.
@@ -41,6 +56,8 @@ class YamlReader {
   bool boolean(const YAML::Node& node, const std::string& what) const;
 
  private:
+  void requireMap(const YAML::Node& node, const std::string& what) const;
+
   std::string file_;
 };
 

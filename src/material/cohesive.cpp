@@ -36,6 +36,7 @@ double breakingOpening(double strength, double penalty, double energy, double in
 CohesiveLaw::CohesiveLaw(const Parameters& p) : p_(p) {
   if (!(p.tensileStrength > 0 && p.cohesion > 0 && p.normalPenalty > 0 && p.shearPenalty > 0))
     throw std::invalid_argument("cohesive law: strengths and penalties must be > 0");
+  tanFriction_ = std::tan(p.frictionAngle);
   integral_ = p.shape == SofteningShape::Linear
                   ? 0.5
                   : simpson([this](double D) { return softening(D); }, 4096);
@@ -54,10 +55,11 @@ double CohesiveLaw::softening(double D) const {
   return front * (a * (1.0 - D) + b * std::pow(1.0 - D, c));
 }
 
-JointTraction CohesiveLaw::traction(const JointKinematics& k, double& damageHistory) const {
+JointTraction CohesiveLaw::traction(const JointKinematics& k, JointHistory& h) const {
   const double tn0 = p_.normalPenalty * k.opening;  // elastic normal traction
   const double compression = std::max(0.0, -tn0);
-  const double shearStrength = p_.cohesion + std::tan(p_.frictionAngle) * compression;
+  const double friction = tanFriction_ * compression;
+  const double shearStrength = p_.cohesion + friction;
 
   // Normalised softening openings of the two modes (positive parts).
   const double nElastic = p_.tensileStrength / p_.normalPenalty;
@@ -66,15 +68,69 @@ JointTraction CohesiveLaw::traction(const JointKinematics& k, double& damageHist
   const double Dt = slipMax_ > tElastic
                         ? std::max(0.0, (std::abs(k.slip) - tElastic) / (slipMax_ - tElastic))
                         : 0.0;
-  damageHistory = std::min(1.0, std::max(damageHistory, std::hypot(Dn, Dt)));
+  h.damage = std::min(1.0, std::max(h.damage, std::hypot(Dn, Dt)));
 
-  const double z = softening(damageHistory);
+  const double z = softening(h.damage);
   JointTraction t;
-  t.damage = damageHistory;
-  // Compression is carried at any damage; tension and shear are capped and softened.
+  t.damage = h.damage;
+  // Compression is carried at any damage; tension is capped and softened.
   t.normal = k.opening < 0 ? tn0 : z * std::min(tn0, p_.tensileStrength);
-  t.shear = z * std::clamp(p_.shearPenalty * k.slip, -shearStrength, shearStrength);
+  // Shear: elastic trial on the plastic slip, returned onto the softened Mohr-Coulomb strength.
+  const double strength = z * p_.cohesion + friction;
+  const double trial = p_.shearPenalty * (k.slip - h.slip);
+  if (std::abs(trial) > strength) {
+    t.shear = std::copysign(strength, trial);
+    h.slip = k.slip - t.shear / p_.shearPenalty;
+  } else {
+    t.shear = trial;
+  }
   return t;
+}
+
+double CohesiveLaw::recoverableEnergy(const JointKinematics& k, const JointHistory& h) const {
+  // Normal: the integral of z min(p u, f) du from 0 to delta_n (the ramp, then the plateau);
+  // shear: the elastic part t_t^2 / (2 p_t).
+  const double z = softening(h.damage);
+  double normal;
+  if (k.opening < 0) {
+    normal = 0.5 * p_.normalPenalty * k.opening * k.opening;
+  } else {
+    const double elastic = p_.tensileStrength / p_.normalPenalty;
+    normal = z * (k.opening <= elastic ? 0.5 * p_.normalPenalty * k.opening * k.opening
+                                       : 0.5 * p_.tensileStrength * elastic +
+                                             p_.tensileStrength * (k.opening - elastic));
+  }
+  const double compression = std::max(0.0, -p_.normalPenalty * k.opening);
+  const double strength = z * p_.cohesion + tanFriction_ * compression;
+  const double shear = std::clamp(p_.shearPenalty * (k.slip - h.slip), -strength, strength);
+  return normal + 0.5 * shear * shear / p_.shearPenalty;
+}
+
+CohesiveLaw JointProperties::law(double normalPenalty, double shearPenalty) const {
+  CohesiveLaw::Parameters p;
+  p.tensileStrength = tensileStrength;
+  p.cohesion = cohesion;
+  p.frictionAngle = frictionAngle;
+  p.normalPenalty = normalPenalty;
+  p.shearPenalty = shearPenalty;
+  p.shape = shape;
+  // The integral of the shape does not depend on the energies: a provisional law gives it.
+  CohesiveLaw::Parameters probe = p;
+  probe.energyModeI = probe.energyModeII = 1e300;
+  const double integral = CohesiveLaw(probe).softeningIntegral();
+  auto energy = [&](double given, double opening, double strength, double penalty,
+                    const char* what) {
+    if (given > 0) return given;
+    const double elastic = strength / penalty;
+    if (!(opening > elastic))
+      throw std::invalid_argument(std::string("joint ") + what + " " + std::to_string(opening) +
+                                  " m must exceed its elastic limit strength / penalty = " +
+                                  std::to_string(elastic) + " m (raise the penalty)");
+    return 0.5 * strength * elastic + strength * (opening - elastic) * integral;
+  };
+  p.energyModeI = energy(energyModeI, maxOpening, tensileStrength, normalPenalty, "max_opening");
+  p.energyModeII = energy(energyModeII, maxSlip, cohesion, shearPenalty, "max_slip");
+  return CohesiveLaw(p);
 }
 
 }  // namespace shatter

@@ -20,12 +20,18 @@
 //   f delta_e / 2 + f (delta_max - delta_e) I_z with I_z = integral of z over [0, 1], equals the
 //   fracture energy G exactly; the work to open a joint completely in Mode I is G_I, in Mode II
 //   G_II (at zero normal stress).
-// - Broken (D_hist = 1): no traction, except the normal penalty in compression; friction on a
-//   broken joint is the contact's.
+// - Shear is elastic-plastic with a plastic slip delta_p in the history: t_t = p_t (delta_t -
+//   delta_p), held within the strength z(D) c + tan(phi) max(0, -t_n) by a return that moves
+//   delta_p (Mohr-Coulomb friction never gives work back: a joint cycled under a varying normal
+//   stress dissipates, it cannot generate energy). The friction term survives the cohesion.
+// - Broken (D_hist = 1): no tension, the normal penalty in compression, and Coulomb friction
+//   tan(phi) |t_n| on the slip.
 // Compression is never softened: t_n = p_n delta_n for delta_n < 0 at any damage.
 #pragma once
 #include <algorithm>
 #include <cmath>
+
+#include "material/parameters.hpp"
 
 namespace shatter {
 
@@ -34,6 +40,12 @@ enum class SofteningShape { Linear, Munjiza };
 // Opening and slip of one joint integration point, m (delta_n > 0 opens).
 struct JointKinematics {
   double opening = 0, slip = 0;
+};
+
+// What a joint integration point remembers: the largest mixed-mode measure D reached, and the
+// plastic slip, m.
+struct JointHistory {
+  double damage = 0, slip = 0;
 };
 
 // Traction on the face (Pa, t_n > 0 in tension) and the joint's damage 0 .. 1.
@@ -71,14 +83,89 @@ class CohesiveLaw {
   double maxOpening() const { return openingMax_; }
   double maxSlip() const { return slipMax_; }
 
-  // Tractions for the current opening and slip; `damageHistory` (the largest D reached, 0 .. 1)
-  // is raised, never lowered.
-  JointTraction traction(const JointKinematics& k, double& damageHistory) const;
+  // Tractions for the current opening and slip; the history's damage is raised, never lowered,
+  // and its plastic slip moves when the shear reaches the strength.
+  JointTraction traction(const JointKinematics& k, JointHistory& h) const;
+  // The same with no plastic slip carried between calls (a monotonic path in one direction).
+  JointTraction traction(const JointKinematics& k, double& damageHistory) const {
+    JointHistory h{damageHistory, 0.0};
+    const JointTraction t = traction(k, h);
+    damageHistory = h.damage;
+    return t;
+  }
+  // The energy per area the point would give back if it closed along its current path (its
+  // history held): what the joint holds elastically, J/m^2. The work done on the point less
+  // this is what fracture and friction dissipated.
+  double recoverableEnergy(const JointKinematics& k, const JointHistory& h) const;
 
  private:
   Parameters p_;
   double integral_ = 0.5;
+  double tanFriction_ = 0;  // tan(phi)
   double openingMax_ = 0, slipMax_ = 0;
+};
+
+// The joint properties of a material, as its preset gives them (`joints:`). The penalties are
+// numerical (the FDEM solver sets them from E and the element size), so the law is made when
+// they are known. Either the fracture energies or the largest openings are given; an opening
+// delta_max gives the energy f^2 / (2 p) + f (delta_max - f / p) I_z, so that the joint breaks at
+// exactly delta_max (seed 003, Table 1, gives delta_max).
+struct JointProperties {
+  double tensileStrength = 0;  // f_t, Pa
+  double cohesion = 0;         // c, Pa
+  double frictionAngle = 0;    // phi, rad
+  double energyModeI = 0;      // G_I, J/m^2 (0: from maxOpening)
+  double energyModeII = 0;     // G_II, J/m^2 (0: from maxSlip)
+  double maxOpening = 0;       // delta_n^max, m (0: from energyModeI)
+  double maxSlip = 0;          // delta_t^max, m (0: from energyModeII)
+  SofteningShape shape = SofteningShape::Linear;
+
+  static constexpr Parameter<JointProperties> kParameters[] = {
+      {.key = "tensile_strength",
+       .dimension = dim::pressure,
+       .value = &JointProperties::tensileStrength,
+       .range = Range::positive(),
+       .meaning = "sigma_n^max, Pa (seed 003 Fig. 1)"},
+      {.key = "shear_strength",
+       .dimension = dim::pressure,
+       .value = &JointProperties::cohesion,
+       .range = Range::positive(),
+       .meaning = "cohesion c, the shear strength at zero normal stress, Pa"},
+      {.key = "friction_angle",
+       .dimension = dim::none,
+       .value = &JointProperties::frictionAngle,
+       .range = Range{0.0, 1.5707963267948966, true, false},
+       .required = false,
+       .meaning = "phi of the Mohr-Coulomb shear strength, rad (give deg)"},
+      {.key = "fracture_energy",
+       .dimension = dim::energy_per_area,
+       .value = &JointProperties::energyModeI,
+       .range = Range::positive(),
+       .required = false,
+       .meaning = "G_I, J/m^2 (or max_opening)"},
+      {.key = "shear_fracture_energy",
+       .dimension = dim::energy_per_area,
+       .value = &JointProperties::energyModeII,
+       .range = Range::positive(),
+       .required = false,
+       .meaning = "G_II, J/m^2 (or max_slip)"},
+      {.key = "max_opening",
+       .dimension = dim::length,
+       .value = &JointProperties::maxOpening,
+       .range = Range::positive(),
+       .required = false,
+       .meaning = "delta_n^max, m (or fracture_energy)"},
+      {.key = "max_slip",
+       .dimension = dim::length,
+       .value = &JointProperties::maxSlip,
+       .range = Range::positive(),
+       .required = false,
+       .meaning = "delta_t^max, m (or shear_fracture_energy)"},
+  };
+
+  // The law with penalties p_n, p_t (Pa/m); throws std::invalid_argument when an opening is not
+  // larger than its elastic limit f / p.
+  CohesiveLaw law(double normalPenalty, double shearPenalty) const;
 };
 
 }  // namespace shatter

@@ -4,10 +4,12 @@
 // the update runs the same stages for every material (material.cpp), and the history slots of
 // its models are laid out by the model types (history.hpp).
 #pragma once
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "material/cohesive.hpp"
 #include "material/crack_softening.hpp"
 #include "material/eos.hpp"
 #include "material/point.hpp"
@@ -55,6 +57,8 @@ class Material : public MaterialModel {
  public:
   std::string name;
   std::vector<std::string> citations;
+  // Cohesive joints between the elements of an FDEM body of this material (`joints:`).
+  std::optional<JointProperties> joints;
 
   const MaterialModel& model() const { return *this; }
 };

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "sim/material_test.hpp"
 
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -13,6 +14,8 @@
 #include "core/paths.hpp"
 #include "core/units.hpp"
 #include "io/material_reader.hpp"
+#include "io/output_file.hpp"
+#include "io/output_folder.hpp"
 #include "sim/plots.hpp"
 
 namespace shatter {
@@ -20,13 +23,9 @@ namespace shatter {
 namespace fs = std::filesystem;
 
 Material loadMaterial(const std::string& fileOrPreset) {
-  if (fs::exists(fileOrPreset)) {
-    YAML::Node node;
-    try {
-      node = YAML::LoadFile(fileOrPreset);
-    } catch (const YAML::Exception& e) {
-      throw InputError(e.msg, {fileOrPreset, e.mark.line + 1, e.mark.column + 1});
-    }
+  std::error_code unreadable;  // a name too long for a path is read as a preset name and refused
+  if (fs::exists(fileOrPreset, unreadable)) {
+    const YAML::Node node = loadYamlFile(fileOrPreset);
     if (!node.IsMap()) throw InputError("a material file must be a YAML map", {fileOrPreset});
     const YamlReader reader(fileOrPreset);
     return readMaterial(reader, node, presetFolders(fileOrPreset));
@@ -48,6 +47,32 @@ double option(const std::string& text, const Dimension& d, const std::string& wh
   }
 }
 
+// Writes material_test.csv and summary.json into `folder`; throws OutputError on a failed write.
+void writeResults(const fs::path& folder, const std::string& name, const MaterialTestOptions& o,
+                  const DriverOptions& d, const Material& m,
+                  const std::vector<DriverSample>& samples) {
+  writeDriverCsv((folder / "material_test.csv").string(), samples);
+  nlohmann::json j;
+  j["material"] = name;
+  j["path"] = o.path;
+  j["targets"] = d.targets;
+  j["rate_per_s"] = d.rate;
+  j["confining_pressure_Pa"] = d.confining;
+  j["samples"] = samples.size();
+  double qMax = 0, pMax = 0;
+  for (const auto& s : samples) qMax = std::max(qMax, s.q), pMax = std::max(pMax, s.pressure);
+  double axialMin = 0;  // most compressive axial stress
+  for (const auto& s : samples) axialMin = std::min(axialMin, s.sigma(0, 0));
+  j["peak_von_mises_Pa"] = qMax;
+  j["peak_pressure_Pa"] = pMax;
+  j["peak_axial_compression_Pa"] = -axialMin;
+  j["final_damage"] = samples.back().damage;
+  j["final_plastic_strain"] = samples.back().epsP;
+  for (const auto& c : m.citations) j["citations"].push_back(c);
+  writeFileAtomically((folder / "summary.json").string(),
+                      [&](std::ostream& s) { s << j.dump(2) << '\n'; });
+}
+
 }  // namespace
 
 int runMaterialTest(const MaterialTestOptions& o) {
@@ -66,6 +91,8 @@ int runMaterialTest(const MaterialTestOptions& o) {
   d.cellSize = option(o.cellSize, dim::length, "cell-size");
   d.stepsPerLeg = o.steps;
   if (d.rate <= 0) throw InputError("--rate must be > 0 /s (got " + o.rate + ")");
+  if (!o.temperature.empty() && !(d.temperature > 0))
+    throw InputError("--temperature is absolute and must be > 0 K (got " + o.temperature + ")");
   if (d.cellSize <= 0) throw InputError("--cell-size must be > 0 m");
   if (d.path == LoadPath::Triaxial && d.confining <= 0)
     throw InputError("--path triaxial needs --pressure > 0 (the confining pressure)");
@@ -74,41 +101,44 @@ int runMaterialTest(const MaterialTestOptions& o) {
 
   const Material m = loadMaterial(o.material);
   const std::string name = m.name.empty() ? fs::path(o.material).stem().string() : m.name;
+  if (const std::string why = whyNotFolderName(name); o.outDir.empty() && !why.empty())
+    throw InputError("the material's name gives the output folder: " + why + "; use --out");
   const fs::path out = o.outDir.empty() ? fs::path("runs") / ("material-" + name + "-" + o.path)
-                                        : fs::path(o.outDir);
-  if (fs::exists(out) && !fs::is_empty(out)) {
+                                        : folderPath(o.outDir);
+  // The results go to a new folder renamed to `out` at the end, so `out` is never the current
+  // folder or one above it.
+  if (isCurrentOrAbove(out))
+    throw InputError("--out '" + out.string() +
+                     "' is the current folder or holds it; material-test writes a new folder");
+  if (fs::exists(out) && (!fs::is_directory(out) || !fs::is_empty(out))) {
     if (!o.force)
       throw InputError("output folder '" + out.string() +
                        "' exists and is not empty; choose another --out or add --force");
+    checkReplaceable(out, {"summary.json", "material_test.csv"});
   }
 
   const auto samples = drivePoint(m, d);  // before touching the output folder
 
-  const fs::path tmp = out.string() + ".tmp";
-  fs::remove_all(tmp);
-  fs::create_directories(tmp);
-  writeDriverCsv((tmp / "material_test.csv").string(), samples);
-  nlohmann::json j;
-  j["material"] = name;
-  j["path"] = o.path;
-  j["targets"] = d.targets;
-  j["rate_per_s"] = d.rate;
-  j["confining_pressure_Pa"] = d.confining;
-  j["samples"] = samples.size();
+  // A folder of this process only: a sibling of `out` that did not exist before.
+  std::string tmpName = out.filename().string();
+  tmpName.insert(tmpName.begin(), '.');
+  tmpName += ".tmp-" + std::to_string(getpid());
+  const fs::path tmp = out.parent_path() / tmpName;
+  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+  if (!fs::create_directory(tmp))
+    throw InputError("cannot make the temporary folder '" + tmp.string() + "': it exists");
+  try {
+    writeResults(tmp, name, o, d, m, samples);
+    if (fs::exists(out)) fs::remove_all(out);
+    fs::rename(tmp, out);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(tmp, ignored);
+    throw;
+  }
+
   double qMax = 0, pMax = 0;
   for (const auto& s : samples) qMax = std::max(qMax, s.q), pMax = std::max(pMax, s.pressure);
-  double axialMin = 0;  // most compressive axial stress
-  for (const auto& s : samples) axialMin = std::min(axialMin, s.sigma(0, 0));
-  j["peak_von_mises_Pa"] = qMax;
-  j["peak_pressure_Pa"] = pMax;
-  j["peak_axial_compression_Pa"] = -axialMin;
-  j["final_damage"] = samples.back().damage;
-  j["final_plastic_strain"] = samples.back().epsP;
-  for (const auto& c : m.citations) j["citations"].push_back(c);
-  std::ofstream(tmp / "summary.json") << j.dump(2) << '\n';
-  if (fs::exists(out)) fs::remove_all(out);
-  fs::rename(tmp, out);
-
   if (o.plots) {
     const std::string script = dataFolder() + "/scripts/plot_material.py";
     if (runPython(script, {out.string()}) != 0)

@@ -49,9 +49,18 @@ void writeFrame(const fs::path& out, const Simulation<Dim>& sim,
 template <int Dim>
 void writeHistories(const fs::path& out, const RunState<Dim>& rs) {
   const char* unit = Dim == 3 ? "J" : Dim == 2 ? "J_per_m" : "J_per_m2";
-  writeCsv((out / "energy.csv").string(),
-           std::string("time_s,kinetic_") + unit + ",internal_" + unit + ",total_" + unit,
-           rs.energy, 4);
+  const std::string u = std::string("_") + unit;
+  const std::string header = rs.energyColumns == 4
+                                 ? "time_s,kinetic" + u + ",internal" + u + ",total" + u
+                                 : "time_s,kinetic" + u + ",internal" + u + ",joint_elastic" + u +
+                                       ",joint_fracture" + u + ",contact" + u + ",total" + u;
+  writeCsv((out / "energy.csv").string(), header, rs.energy, rs.energyColumns);
+  if (!rs.historyNames.empty()) {
+    std::string header = "time_s";
+    for (const auto& n : rs.historyNames) header += "," + n;
+    writeCsv((out / "history.csv").string(), header, rs.history,
+             1 + static_cast<int>(rs.historyNames.size()));
+  }
   for (const auto& g : rs.gauges) {
     std::string header = "time_s";
     for (int d = 0; d < Dim; ++d) header += std::string(",v") + "xyz"[d] + "_m_per_s";
@@ -63,7 +72,21 @@ void writeHistories(const fs::path& out, const RunState<Dim>& rs) {
 template <int Dim>
 void recordEnergy(const Simulation<Dim>& sim, RunState<Dim>& rs) {
   const auto e = sim.energy();
-  rs.energy.insert(rs.energy.end(), {sim.time(), e.kinetic, e.internal, e.kinetic + e.internal});
+  rs.historyNames.clear();
+  std::vector<double> row{sim.time()};
+  for (const auto& solver : sim.solvers())
+    for (const auto& [name, value] : solver->history()) {
+      rs.historyNames.push_back(solver->name() + "_" + name);
+      row.push_back(value);
+    }
+  if (!rs.historyNames.empty()) rs.history.insert(rs.history.end(), row.begin(), row.end());
+  if (e.jointsAndContact) {
+    rs.energyColumns = 7;
+    rs.energy.insert(rs.energy.end(), {sim.time(), e.kinetic, e.internal, e.joint, e.fracture,
+                                       e.contact, e.total()});
+  } else {
+    rs.energy.insert(rs.energy.end(), {sim.time(), e.kinetic, e.internal, e.total()});
+  }
 }
 
 #define SHATTER_OUTPUTS(D)                                                    \

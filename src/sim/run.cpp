@@ -10,6 +10,7 @@
 
 #include "core/paths.hpp"
 #include "io/output_file.hpp"
+#include "io/output_folder.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/outputs.hpp"
 #include "sim/plots.hpp"
@@ -50,22 +51,20 @@ class CheckpointPolicy {
   std::chrono::steady_clock::time_point last_;
 };
 
-// Makes (or, with --force, empties) the output folder; a resumed run keeps its folder.
-void prepareOutput(const fs::path& out, const RunOptions& opt) {
-  if (!opt.resume && fs::exists(out) && !fs::is_empty(out)) {
-    if (!opt.force)
-      throw InputError(
-          "output folder '" + out.string() +
-          "' exists and is not empty; choose another --out or add --force to replace it");
-    fs::remove_all(out);
-  }
+// Makes (or, with --force, empties) and locks the output folder; a resumed run keeps its folder.
+FolderLock prepareOutput(const fs::path& out, const RunOptions& opt) {
+  FolderLock lock = prepareOutputFolder(out, opt.force, opt.resume);
+  if (lock.stalePid() > 0)
+    std::cerr << "note: the lock of pid " << lock.stalePid() << " on " << out.string()
+              << " was stale (that run was killed) and is taken over\n";
   for (const char* sub : {"gauges", "fields", "checkpoint", "plots"})
     fs::create_directories(out / sub);
+  return lock;
 }
 
 template <int Dim>
 int runDim(const Config& cfg, const RunOptions& opt) {
-  const fs::path out(opt.outDir);
+  const fs::path out = folderPath(opt.outDir);
   const std::string checkpoint = (out / "checkpoint" / kCheckpointFile).string();
   if (opt.resume && !fs::exists(checkpoint))
     throw InputError("cannot resume: no checkpoint in " + out.string());
@@ -75,8 +74,12 @@ int runDim(const Config& cfg, const RunOptions& opt) {
   RunState<Dim> rs;
   for (const auto& g : cfg.gauges) rs.gauges.emplace_back(g, cfg.sph.kernel);
   for (auto& g : rs.gauges) g.initialise(sim);
-  sim.initialise();
-  prepareOutput(out, opt);
+  try {
+    sim.initialise();
+  } catch (const InstabilityError& e) {
+    throw InputError(std::string("the deck's initial state cannot be stepped: ") + e.what());
+  }
+  const FolderLock lock = prepareOutput(out, opt);
   for (const auto& m : cfg.materials)
     for (const auto& c : m.citations) std::cerr << "material " << m.name << ": " << c << '\n';
 
@@ -89,7 +92,7 @@ int runDim(const Config& cfg, const RunOptions& opt) {
     std::cerr << "resumed at t = " << sim.time() << " s, step " << sim.steps() << '\n';
   } else {
     const auto e = sim.energy();
-    rs.initialEnergy = e.kinetic + e.internal;
+    rs.initialEnergy = e.total();
     rs.initialMomentum = e.momentum;
     rs.momentumScale = e.momentumScale;
     recordEnergy(sim, rs);

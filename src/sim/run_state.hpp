@@ -28,7 +28,13 @@ struct OutputSchedule {
 template <int Dim>
 struct RunState {
   std::vector<Gauge<Dim>> gauges;
-  std::vector<double> energy;  // rows of (time, kinetic, internal, total)
+  // Rows of (time, kinetic, internal, total), or with joints and contact (time, kinetic,
+  // internal, joint, fracture, contact, total).
+  std::vector<double> energy;
+  int energyColumns = 4;
+  // Rows of (time, the solvers' history() values), with their names.
+  std::vector<std::string> historyNames;
+  std::vector<double> history;
   std::vector<double> frameTimes;
   OutputSchedule schedule;
   double initialEnergy = 0;
@@ -41,6 +47,8 @@ struct RunState {
     out.put("run/initial_momentum", std::vector<Eigen::Vector3d>{initialMomentum});
     out.putScalar("run/momentum_scale", momentumScale);
     out.put("run/energy", energy);
+    out.putScalar<std::int32_t>("run/energy_columns", energyColumns);
+    if (!historyNames.empty()) out.put("run/history", history);
     out.put("run/frame_times", frameTimes);
     for (const auto& g : gauges) {
       const std::string key = "gauges/" + g.config.name;
@@ -57,6 +65,9 @@ struct RunState {
     initialMomentum = m.at(0);
     momentumScale = in.getScalar<double>("run/momentum_scale");
     in.get("run/energy", energy);
+    energyColumns =
+        in.has("run/energy_columns") ? in.getScalar<std::int32_t>("run/energy_columns") : 4;
+    if (in.has("run/history")) in.get("run/history", history);
     in.get("run/frame_times", frameTimes);
     for (auto& g : gauges) {
       const std::string key = "gauges/" + g.config.name;

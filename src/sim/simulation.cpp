@@ -25,6 +25,9 @@ void Simulation<Dim>::initialise() {
   // The first drift's half kick uses these accelerations: they include contact, too.
   for (auto& c : contacts_) c->apply(raw_, time_, 0.0);
   dt_ = dtReference_ = nextStep();
+  // A first step that is zero, subnormal or not finite (a body far below its resolution, a
+  // material with no sound speed) would hang the run at t = 0.
+  checkStepCollapse(dt_, dt_, time_);
 }
 
 template <int Dim>

@@ -3,6 +3,7 @@
 
 #include <map>
 
+#include "fdem/build.hpp"
 #include "sim/setup.hpp"
 #include "sph/body.hpp"
 
@@ -16,6 +17,17 @@ std::unique_ptr<BodySolver<Dim>> buildSph(const Config& cfg, const std::vector<i
   return std::make_unique<sph::SphBodies<Dim>>(buildSolver<Dim>(cfg, bodies, firstId));
 }
 
+template <int Dim>
+std::unique_ptr<BodySolver<Dim>> buildFdem(const Config& cfg, const std::vector<int>& bodies,
+                                           std::int64_t firstId) {
+  if constexpr (Dim == 2) {
+    return fdem::buildSolver(cfg, bodies, firstId);
+  } else {
+    throw InputError("solver fdem runs in plane strain: the deck needs dimension: 2",
+                     cfg.bodies[bodies.front()].where);
+  }
+}
+
 std::map<std::string, SolverEntry>& registry() {
   static std::map<std::string, SolverEntry> entries = [] {
     std::map<std::string, SolverEntry> m;
@@ -25,6 +37,12 @@ std::map<std::string, SolverEntry>& registry() {
                 buildSph<1>,
                 buildSph<2>,
                 buildSph<3>};
+    m["fdem"] = {"fdem",
+                 "combined finite-discrete elements: triangles, cohesive joints, contact (2D)",
+                 fdem::Solver::fieldNames(),
+                 buildFdem<1>,
+                 buildFdem<2>,
+                 buildFdem<3>};
     return m;
   }();
   return entries;

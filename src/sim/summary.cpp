@@ -89,7 +89,7 @@ template <int Dim>
 nlohmann::ordered_json makeSummary(const Config& cfg, const Simulation<Dim>& sim,
                                    const RunState<Dim>& rs, const RunOutcome& outcome) {
   const auto t = sim.energy();
-  const double energyNow = t.kinetic + t.internal;
+  const double energyNow = t.total();
   const double energyScale = std::max(std::abs(rs.initialEnergy), 1e-300);
   // Scale: the larger of the initial and final sum of m|v| (a charge starts at rest).
   const double momentumScale = std::max({rs.momentumScale, t.momentumScale, 1e-300});
@@ -110,7 +110,10 @@ nlohmann::ordered_json makeSummary(const Config& cfg, const Simulation<Dim>& sim
   j["steps"] = sim.steps();
   j["steps_this_session"] = outcome.stepsThisSession;
   j["particles"] = points;
-  for (const auto& s : sim.solvers()) j["solvers"][s->name()] = {{"points", s->points().count}};
+  for (const auto& s : sim.solvers()) {
+    j["solvers"][s->name()] = {{"points", s->points().count}};
+    for (const auto& [name, value] : s->history()) j["solvers"][s->name()][name] = value;
+  }
   j["wall_time_s"] = wall;
   j["particle_steps_per_s"] =
       wall > 0 ? static_cast<double>(points) * outcome.stepsThisSession / wall : 0.0;

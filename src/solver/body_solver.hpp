@@ -19,12 +19,21 @@
 namespace shatter {
 
 // Energies (J; J per metre in 2D, per m^2 in 1D) and momentum of a solver's bodies.
+// A solver with joints or contact springs (FDEM) also reports the energy its joints hold
+// elastically, the energy they dissipated in fracture, and the work done on its contacts (held
+// in the penalty springs plus dissipated by friction); `jointsAndContact` says so, and the
+// energy history then has those columns.
 struct EnergyTerms {
   double kinetic = 0, internal = 0;
+  double joint = 0, fracture = 0, contact = 0;
+  bool jointsAndContact = false;
   Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
   double momentumScale = 0;  // sum of m |v|, the scale of a relative momentum error
+  double total() const { return kinetic + internal + joint + fracture + contact; }
   EnergyTerms& operator+=(const EnergyTerms& o) {
     kinetic += o.kinetic, internal += o.internal, momentum += o.momentum;
+    joint += o.joint, fracture += o.fracture, contact += o.contact;
+    jointsAndContact = jointsAndContact || o.jointsAndContact;
     momentumScale += o.momentumScale;
     return *this;
   }
@@ -63,6 +72,9 @@ class BodySolver {
   virtual void restore(const ArchiveReader& in, double time, double dt, long steps) = 0;
 
   virtual EnergyTerms energy() const = 0;
+  // Named scalars of the solver's state (FDEM: broken joints, crack length), recorded with the
+  // energy into history.csv and reported at the end in summary.json; names carry their unit.
+  virtual std::vector<std::pair<std::string, double>> history() const { return {}; }
   virtual PhaseSeconds phaseSeconds() const { return {}; }
   // Bytes held by the solver's arrays.
   virtual std::size_t memoryBytes() const { return 0; }

@@ -36,4 +36,9 @@ grep -q "uniaxial-strain" "$tmp/err" || fail "unknown path: the known paths are 
 [ $? -eq 2 ] || fail "a rate in m/s: exit code not 2"
 grep -q "rate" "$tmp/err" || fail "wrong-unit rate: the message does not name --rate"
 [ ! -e "$tmp/bad" ] || fail "output written for a bad option"
+"$shatter" material-test concrete-48mpa-hjc --path hydrostatic --to 0.01 --temperature "-5 K" \
+  --out "$tmp/bad" 2> "$tmp/err"
+[ $? -eq 2 ] || fail "a negative absolute temperature: exit code not 2"
+grep -q "temperature" "$tmp/err" || fail "negative temperature: the message does not name --temperature"
+[ ! -e "$tmp/bad" ] || fail "output written for a negative temperature"
 echo "ok: material-test"

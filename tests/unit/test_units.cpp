@@ -19,6 +19,16 @@ int errorColumn(const std::string& text) {
   return -1;
 }
 
+// Message of the UnitError thrown by parseQuantity(text), or "" when none is thrown.
+std::string errorMessage(const std::string& text) {
+  try {
+    parseQuantity(text);
+  } catch (const UnitError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 }  // namespace
 
 TEST(Units, Velocity) {
@@ -130,4 +140,32 @@ TEST(Units, MalformedInput) {
   EXPECT_EQ(errorColumn("5 m^"), 3);
   EXPECT_EQ(errorColumn("5 m 3"), 4);
   EXPECT_EQ(errorColumn("5 * m"), 2);
+}
+
+TEST(Units, NestingDepthIsLimited) {
+  auto nested = [](int depth) {
+    return "1 " + std::string(depth, '(') + "m" + std::string(depth, ')');
+  };
+  EXPECT_DOUBLE_EQ(parseAs(nested(64), dim::length), 1.0);
+  EXPECT_NE(errorMessage(nested(65)).find("nested deeper than 64"), std::string::npos);
+  EXPECT_EQ(errorColumn(nested(65)), 2 + 64);  // the 65th '('
+  // Far deeper than the stack allows for a recursive parser: a clear error, not a crash.
+  EXPECT_NE(errorMessage(nested(50000)).find("nested deeper than 64"), std::string::npos);
+}
+
+TEST(Units, EveryValueIsFinite) {
+  for (const char* text : {"1e400", "-1e400 Pa", "1e400 m", "1e300 km^100", "1 m/((km^50)^7)",
+                           "1e-300 nm^10", "1e-400 m", "2 (nm^50)^7"})
+    EXPECT_NE(errorMessage(text).find("out of"), std::string::npos) << text;
+  for (const char* text : {"inf", "nan", "-inf m", ".inf", "infinity"})
+    EXPECT_NE(errorMessage(text).find("expected a number"), std::string::npos) << text;
+  EXPECT_DOUBLE_EQ(parseQuantity("1e300").value, 1e300);
+  EXPECT_DOUBLE_EQ(parseQuantity("0 (nm^10)").value, 0.0);
+}
+
+TEST(Units, DimensionExponentsAreBounded) {
+  EXPECT_EQ(parseQuantity("1 ((m^10)^10)^10").dim.length, 1000);
+  EXPECT_NE(errorMessage("1 (((m^10)^10)^10)^2").find("exponent out of range"), std::string::npos);
+  EXPECT_NE(errorMessage("1 ((((m^100)^100)^100)^100)^100").find("exponent out of range"),
+            std::string::npos);
 }

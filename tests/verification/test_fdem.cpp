@@ -1,0 +1,237 @@
+// SPDX-License-Identifier: Apache-2.0
+// Verification of the FDEM solver (src/fdem): the patch test, the plane-strain longitudinal wave
+// speed on an unstructured mesh (with and without joints), joints loaded to failure in Mode I,
+// Mode II and mixed mode, and two free triangles colliding through the contact penalty.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "fdem/mesh.hpp"
+#include "fdem/solver.hpp"
+
+namespace shatter::fdem {
+namespace {
+
+Material elastic(double rho, double E, double nu, bool joints) {
+  Material m;
+  m.name = "elastic";
+  m.rho0 = rho;
+  m.eos = LinearEos{rho, E / (3 * (1 - 2 * nu))};
+  m.strength = ElasticStrength{E / (2 * (1 + nu))};
+  if (joints) {
+    JointProperties j;
+    j.tensileStrength = 12.5e6, j.cohesion = 56.9e6;
+    j.maxOpening = j.maxSlip = 1.8e-5;
+    m.joints = j;
+  }
+  return m;
+}
+
+TEST(Fdem, PatchTestUniformStrainIsExact) {
+  // A uniform velocity gradient on an unstructured conforming mesh gives every triangle the
+  // same stress, and the interior nodes no net force.
+  TriMesh mesh = gmshMesh(BoxSpec{Vec3(0, 0, 0), Vec3(1e-2, 1e-2, 0)}, 1e-3);
+  checkMesh(mesh, false, "patch", {});
+  Solver s(Options{}, {elastic(2630, 59.3e9, 0.28, false)}, {"patch"});
+  s.addBody(mesh, 0, 0, Vec2::Zero(), 0, 1e-3);
+  s.finalise(0);
+  s.initialise();
+  Mat<2> L;
+  L << 30, 12, -5, -20;  // 1/s
+  for (std::size_t n = 0; n < s.nodeCount(); ++n) s.velocities()[n] = L * s.positions()[n];
+  // Strains of 3e-5: the density from the area ratio carries round-off of 1e-16 / 3e-5 relative.
+  const double dt = 1e-6;
+  s.drift(dt);
+  s.evaluate(dt, dt);
+  const Mat3 sigma0 = s.state(0).sigma();
+  double scale = sigma0.cwiseAbs().maxCoeff();
+  ASSERT_GT(scale, 1e3);
+  for (std::size_t t = 0; t < s.triangleCount(); ++t)
+    EXPECT_LT((s.state(t).sigma() - sigma0).cwiseAbs().maxCoeff(), 1e-9 * scale) << t;
+  // Interior node forces cancel: the acceleration of an interior node is round-off of the
+  // boundary nodes' accelerations.
+  const auto view = s.points();
+  double boundary = 0, interior = 0;
+  for (std::size_t n = 0; n < s.nodeCount(); ++n) {
+    const Vec2 x = s.positions()[n];
+    const bool edge = x.x() < 1e-5 || x.y() < 1e-5 || x.x() > 1e-2 - 1e-5 || x.y() > 1e-2 - 1e-5;
+    const double a = s.motion().a[2 * n] * s.motion().a[2 * n] +
+                     s.motion().a[2 * n + 1] * s.motion().a[2 * n + 1];
+    (edge ? boundary : interior) = std::max(edge ? boundary : interior, std::sqrt(a));
+  }
+  (void)view;
+  ASSERT_GT(boundary, 0);
+  EXPECT_LT(interior, 1e-9 * boundary);
+}
+
+// Uniaxial strain: a strip along x between rollers (y = 0 and y = W) moving at -v0 onto a
+// fixed plane x = 0. The compression front runs at c_L = sqrt((K + 4G/3) / rho); the time at
+// which the mid-strip velocity has fallen by half gives its speed.
+double measuredWaveSpeed(bool joints, bool unstructured) {
+  const double length = 0.08, width = 0.004, size = 0.5e-3, v0 = 10;
+  TriMesh mesh = unstructured ? gmshMesh(BoxSpec{Vec3(0, 0, 0), Vec3(length, width, 0)}, size)
+                              : structuredMesh(Vec2(0, 0), Vec2(length, width), size);
+  checkMesh(mesh, false, "strip", {});
+  Solver s(Options{}, {elastic(2630, 59.3e9, 0.28, joints)}, {"strip"});
+  s.addBody(mesh, 0, 0, Vec2(-v0, 0), 0, size);
+  s.addPlane(0, 0.0, true);
+  s.addPlane(1, 0.0, false);
+  s.addPlane(1, width, false);
+  s.finalise(0);
+  s.initialise();
+  // Half-amplitude crossing times at two probes: their difference removes the start-up.
+  const double probes[2] = {0.3 * length, 0.7 * length};
+  std::vector<std::size_t> near[2];
+  for (int k = 0; k < 2; ++k)
+    for (std::size_t n = 0; n < s.nodeCount(); ++n)
+      if (std::abs(s.positions()[n].x() - probes[k]) < 0.6 * size) near[k].push_back(n);
+  double crossing[2] = {0, 0}, previous[2] = {-v0, -v0};
+  double t = 0, tPrev = 0;
+  while (crossing[1] == 0 && t < 2 * length / 5000.0) {
+    const double dt = s.stableStep();
+    s.drift(dt);
+    s.evaluate(t + dt, dt);
+    s.kick(t + dt, dt);
+    t += dt;
+    for (int k = 0; k < 2; ++k) {
+      double v = 0;
+      for (const auto n : near[k]) v += s.velocities()[n].x();
+      v /= static_cast<double>(near[k].size());
+      if (crossing[k] == 0 && v > -0.5 * v0)  // interpolate the half-amplitude crossing
+        crossing[k] = tPrev + (t - tPrev) * (-0.5 * v0 - previous[k]) / (v - previous[k]);
+      previous[k] = v;
+    }
+    tPrev = t;
+  }
+  return (probes[1] - probes[0]) / (crossing[1] - crossing[0]);
+}
+
+double planeStrainSpeed() {
+  const double E = 59.3e9, nu = 0.28, rho = 2630;
+  const double K = E / (3 * (1 - 2 * nu)), G = E / (2 * (1 + nu));
+  return std::sqrt((K + 4 * G / 3) / rho);
+}
+
+TEST(Fdem, LongitudinalWaveSpeedOnUnstructuredMesh) {
+  const double c = measuredWaveSpeed(false, true);
+  EXPECT_NEAR(c / planeStrainSpeed(), 1.0, 0.01) << c;
+}
+
+TEST(Fdem, IntactJointsBehaveLikeTheContinuum) {
+  // Penalty 100 E: the joints add a compliance of about 1 % per element, so the wave is slower
+  // by about half of that; within 2 % of the jointless mesh.
+  const double jointless = measuredWaveSpeed(false, true);
+  const double jointed = measuredWaveSpeed(true, true);
+  EXPECT_NEAR(jointed / jointless, 1.0, 0.02) << jointed << " vs " << jointless;
+}
+
+// Two triangles sharing the edge (0,0)-(1,0) m; the upper one is driven rigidly at `velocity`
+// while the lower one is held: the joint opens and slides uniformly until it breaks. Returns
+// the energy the joint dissipated per metre of edge.
+double dissipated(const Vec2& velocity, double& expectedModeI, double& expectedModeII) {
+  TriMesh mesh;
+  mesh.nodes = {Vec2(0, 0), Vec2(1, 0), Vec2(0.5, -1), Vec2(0.5, 1)};
+  mesh.triangles = {{1, 0, 2}, {0, 1, 3}};
+  Options o;
+  // A penalty whose elastic branch is a visible part of the curve: delta_e = f h / (200 E) is 6 %
+  // of delta_max in Mode I and 27 % in Mode II.
+  o.jointPenalty = 200;
+  o.integrationPoints = 4;
+  Material m = elastic(2630, 59.3e9, 0.28, true);
+  Solver s(o, {m}, {"pair"});
+  s.addBody(mesh, 0, 0, Vec2::Zero(), 0, 1.0);
+  s.finalise(0);
+  const CohesiveLaw law = m.joints->law(200 * 59.3e9, 200 * 59.3e9);
+  expectedModeI = law.parameters().energyModeI;
+  expectedModeII = law.parameters().energyModeII;
+  for (std::size_t n = 0; n < 3; ++n) s.holdNode(n, Vec2::Zero());
+  for (std::size_t n = 3; n < 6; ++n) s.holdNode(n, velocity);
+  s.initialise();
+  const double travel = 1.2 * std::max(law.maxOpening(), law.maxSlip());
+  const int steps = 200000;
+  const double dt = travel / velocity.norm() / steps;
+  double t = 0;
+  for (int k = 0; k < steps && s.brokenJoints() == 0; ++k) {
+    s.drift(dt);
+    s.evaluate(t + dt, dt);
+    s.kick(t + dt, dt);
+    t += dt;
+  }
+  EXPECT_EQ(s.brokenJoints(), 1u);
+  return s.energy().fracture;
+}
+
+// The trapezoidal work of a step that straddles the peak of the curve misses about
+// p (delta_step)^2 / 8; at 2e5 steps over 1.2 delta_max that is below 1e-7 of G.
+TEST(Fdem, JointModeIDissipatesTheFractureEnergy) {
+  double gI, gII;
+  const double w = dissipated(Vec2(0, 1.0), gI, gII);
+  EXPECT_NEAR(w / gI, 1.0, 1e-6) << w << " vs " << gI;
+}
+
+TEST(Fdem, JointModeIIDissipatesTheShearFractureEnergy) {
+  double gI, gII;
+  const double w = dissipated(Vec2(1.0, 0), gI, gII);
+  EXPECT_NEAR(w / gII, 1.0, 1e-6) << w << " vs " << gII;
+}
+
+TEST(Fdem, JointMixedModeDissipatesTheAreaUnderItsPath) {
+  // Opening and slip in proportion 1 : 1 (D = hypot(D_n, D_t)): the work along the path,
+  // integrated independently from the law with a fine midpoint rule.
+  double gI, gII;
+  const double w = dissipated(Vec2(1.0, 1.0), gI, gII);
+  Material m = elastic(2630, 59.3e9, 0.28, true);
+  const CohesiveLaw law = m.joints->law(200 * 59.3e9, 200 * 59.3e9);
+  double damage = 0, work = 0;
+  const int n = 2000000;
+  const double end = 1.2 * std::max(law.maxOpening(), law.maxSlip());
+  for (int k = 0; k < n && damage < 1; ++k) {
+    const double d = (k + 0.5) * end / n;
+    const JointTraction tr = law.traction({d, d}, damage);
+    work += (tr.normal + tr.shear) * end / n;
+  }
+  EXPECT_NEAR(w / work, 1.0, 1e-4) << w << " vs " << work;
+}
+
+TEST(Fdem, FreeTrianglesCollideConservingMomentumAndEnergy) {
+  // Two elastic triangles (no joints: each its own body) approach at 20 m/s, touch through the
+  // penalty and rebound.
+  TriMesh a, b;
+  a.nodes = {Vec2(0, 0), Vec2(1e-3, 0), Vec2(0.2e-3, 1e-3)};
+  a.triangles = {{0, 1, 2}};
+  b.nodes = {Vec2(1.3e-3, 0.3e-3), Vec2(2.3e-3, 0.2e-3), Vec2(1.8e-3, 1.2e-3)};
+  b.triangles = {{0, 1, 2}};
+  Solver s(Options{}, {elastic(2700, 70e9, 0.3, false)}, {"a", "b"});
+  s.addBody(a, 0, 0, Vec2(10, 0), 0, 1e-3);
+  s.addBody(b, 1, 0, Vec2(-10, 0), 0, 1e-3);
+  s.finalise(0);
+  s.initialise();
+  const auto e0 = s.energy();
+  std::size_t touched = 0;
+  double t = 0;
+  while (t < 60e-6) {
+    const double dt = s.stableStep();
+    s.drift(dt);
+    s.evaluate(t + dt, dt);
+    s.kick(t + dt, dt);
+    t += dt;
+    touched = std::max(touched, s.contactCount());
+  }
+  const auto e1 = s.energy();
+  EXPECT_GT(touched, 0u);
+  EXPECT_LT((e1.momentum - e0.momentum).norm(), 1e-12 * e0.momentumScale);
+  // Apart again, the springs hold nothing: kinetic + internal is the energy.
+  EXPECT_EQ(s.contactCount(), 0u);
+  EXPECT_NEAR((e1.kinetic + e1.internal) / (e0.kinetic + e0.internal), 1.0, 0.01);
+  // They rebound: the centroids' relative velocity along the normal of the face that was hit,
+  // -15.6 m/s before, is positive after.
+  Vec2 va = Vec2::Zero(), vb = Vec2::Zero();
+  for (std::size_t n = 0; n < 3; ++n) va += s.velocities()[n] / 3, vb += s.velocities()[n + 3] / 3;
+  const Vec2 normal = Vec2(1.0, 0.8).normalized();
+  EXPECT_GT((vb - va).dot(normal), 0.0);
+}
+
+}  // namespace
+}  // namespace shatter::fdem
