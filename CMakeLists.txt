@@ -48,7 +48,8 @@ enable_testing()
 file(GLOB SHATTER_TEST_SOURCES CONFIGURE_DEPENDS tests/unit/*.cpp tests/verification/*.cpp tests/validation/*.cpp)
 add_executable(shatter_tests ${SHATTER_TEST_SOURCES})
 target_link_libraries(shatter_tests PRIVATE shatter_lib GTest::gtest GTest::gtest_main)
-target_include_directories(shatter_tests PRIVATE tests)
+# HDF5's own header: tests damage checkpoints behind the writer's back.
+target_include_directories(shatter_tests PRIVATE tests ${HDF5_INCLUDE_DIRS})
 include(GoogleTest)
 # ctest runs two tests at once on two cores: each runs on one thread (tests that compare thread
 # counts set them themselves), so OpenMP threads never oversubscribe the cores.

@@ -17,7 +17,8 @@ struct SpallResult {
 
 // Speeds are along the direction of the interface's first motion. The pull-back minimum is the
 // first local minimum after the speed has dropped by `dropFraction` of the peak: the lowest speed
-// before it rises again by more than `riseFraction` of the peak.
+// before it rises again by more than `riseFraction` of the peak, or the start of a plateau (the
+// speed then stays within `riseFraction` of the peak for as long as the fall took).
 SpallResult spallFromInterfaceVelocity(const std::vector<double>& time,
                                        const std::vector<double>& speed, double zTarget,
                                        double zWindow, double riseFraction = 0.005,

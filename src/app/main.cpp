@@ -98,6 +98,7 @@ int main(int argc, char** argv) {
     opt.threads = threads;
     opt.force = force;
     opt.plots = !noPlots;
+    opt.endTimeGiven = !endTime.empty();
     if (!resumeDir.empty()) {
       if (!outDir.empty() && outDir != resumeDir) {
         std::cerr << "error: --resume continues in its own folder; drop --out\n";

@@ -326,10 +326,12 @@ void Solver::finalise(std::int64_t firstId) {
   fJoint_.assign(nn, Vec2::Zero()), fContact_.assign(nn, Vec2::Zero());
   fJointOld_.assign(nn, Vec2::Zero()), fContactOld_.assign(nn, Vec2::Zero());
   nodeRho_.assign(nn, 0.0), nodeDamage_.assign(nn, 0.0);
+  triDamage_.assign(tri_.size(), 0.0);
   triForce_.assign(tri_.size(), {Vec2::Zero(), Vec2::Zero(), Vec2::Zero()});
   bad_.assign(tri_.size(), 0);
   jointDamage_.resize(joint_.size() * gaussS_.size(), 0.0);
   jointSlip_.assign(joint_.size() * gaussS_.size(), 0.0);
+  jointMaxDamage_.assign(joint_.size(), 0.0);
   broken_.resize(joint_.size(), 0);
   jointForce_.assign(joint_.size(), {Vec2::Zero(), Vec2::Zero(), Vec2::Zero(), Vec2::Zero()});
 
@@ -463,6 +465,7 @@ void Solver::triangleForces(double time, double dt) {
     s.e = eOld + 0.5 * dt * (powerOld + (s.sigma().cwiseProduct(kin.D)).sum() / rhoMid) +
           dt * heating;
     if (!std::isfinite(sigma.sum()) || !std::isfinite(s.e)) bad_[t] = 2;
+    triDamage_[t] = s.damage;
     const Mat<2> sig2 = sigma.topLeftCorner<2, 2>();
     for (int k = 0; k < 3; ++k) triForce_[t][k] = -area * (sig2 * gEnd[k]);
     double longest = 0;
@@ -513,6 +516,7 @@ void Solver::jointForces() {
     double* damage = &jointDamage_[j * ng];
     double* slip = &jointSlip_[j * ng];
     bool allBroken = jt.law >= 0 && !broken_[j];
+    double maxDamage = 0;
     for (int q = 0; q < ng; ++q) {
       const double s = gaussS_[q];
       const JointKinematics k = kinematicsAt(a1, b1, a2, b2, fr, s);
@@ -531,11 +535,13 @@ void Solver::jointForces() {
         }
         damage[q] = h.damage, slip[q] = h.slip;
         allBroken = allBroken && h.damage >= 1.0;
+        maxDamage = std::max(maxDamage, h.damage);
       }
       const Vec2 F = gaussW_[q] * fr.length * (tn * fr.n + tt * fr.t);  // on face 1
       f[0] += (1 - s) * F, f[1] += s * F;
       f[2] -= (1 - s) * F, f[3] -= s * F;
     }
+    jointMaxDamage_[j] = maxDamage;
     if (allBroken) broken_[j] = 1;  // faces marked by the serial pass below
   }
   for (std::int64_t j = 0; j < nj; ++j)
@@ -701,15 +707,26 @@ void Solver::gatherForces() {
     fContact_[c.b] -= c.s * c.force;
   }
   std::swap(fJoint_, fJointOld_);
+  // Forces, and the published density and damage (the largest of the node's triangles and
+  // joints), gathered in the fixed order of the lists.
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < nn; ++i) {
     Vec2 fj = Vec2::Zero();
-    for (std::int32_t e = jointOffsets_[i]; e < jointOffsets_[i + 1]; ++e)
-      fj += jointForce_[jointEntries_[e] / 4][jointEntries_[e] % 4];
+    double damage = 0;
+    for (std::int32_t e = jointOffsets_[i]; e < jointOffsets_[i + 1]; ++e) {
+      const std::int32_t j = jointEntries_[e] / 4;
+      fj += jointForce_[j][jointEntries_[e] % 4];
+      damage = std::max(damage, jointMaxDamage_[j]);
+    }
     fJoint_[i] = fj;
     Vec2 f = fj + fContact_[i];
-    for (std::int32_t e = triOffsets_[i]; e < triOffsets_[i + 1]; ++e)
-      f += triForce_[triEntries_[e] / 3][triEntries_[e] % 3];
+    for (std::int32_t e = triOffsets_[i]; e < triOffsets_[i + 1]; ++e) {
+      const std::int32_t t = triEntries_[e] / 3;
+      f += triForce_[t][triEntries_[e] % 3];
+      damage = std::max(damage, triDamage_[t]);
+    }
+    nodeRho_[i] = rho_[triEntries_[triOffsets_[i]] / 3];
+    nodeDamage_[i] = damage;
     a_[i] = f / m_[i];
     if (constraint_[i] & 1) a_[i].x() = 0;
     if (constraint_[i] & 2) a_[i].y() = 0;
@@ -730,30 +747,40 @@ void Solver::gatherForces() {
   }
   for (std::int64_t b = 0; b < blocks; ++b)
     jointWork_ += blockSums_[2 * b], contactWork_ += blockSums_[2 * b + 1];
-  publishNodes();
 }
 
 void Solver::publishNodes() {
   const auto nn = static_cast<std::int64_t>(x_.size());
+  const auto nj = static_cast<std::int64_t>(joint_.size());
   const int ng = static_cast<int>(gaussS_.size());
-#pragma omp parallel for schedule(static)
+  for (std::int64_t j = 0; j < nj; ++j) {
+    double d = 0;
+    if (joint_[j].law >= 0)
+      for (int q = 0; q < ng; ++q) d = std::max(d, jointDamage_[j * ng + q]);
+    jointMaxDamage_[j] = d;
+  }
+  for (std::size_t t = 0; t < tri_.size(); ++t) triDamage_[t] = state_[t].damage;
   for (std::int64_t i = 0; i < nn; ++i) {
-    double rho = 0, damage = 0;
-    for (std::int32_t e = triOffsets_[i]; e < triOffsets_[i + 1]; ++e) {
-      const int t = triEntries_[e] / 3;
-      rho = std::max(rho, rho_[t]);
-      damage = std::max(damage, state_[t].damage);
-    }
-    for (std::int32_t e = jointOffsets_[i]; e < jointOffsets_[i + 1]; ++e) {
-      const int j = jointEntries_[e] / 4;
-      if (joint_[j].law < 0) continue;
-      for (int q = 0; q < ng; ++q) damage = std::max(damage, jointDamage_[j * ng + q]);
-    }
-    nodeRho_[i] = rho, nodeDamage_[i] = damage;
+    double damage = 0;
+    for (std::int32_t e = jointOffsets_[i]; e < jointOffsets_[i + 1]; ++e)
+      damage = std::max(damage, jointMaxDamage_[jointEntries_[e] / 4]);
+    for (std::int32_t e = triOffsets_[i]; e < triOffsets_[i + 1]; ++e)
+      damage = std::max(damage, triDamage_[triEntries_[e] / 3]);
+    nodeRho_[i] = rho_[triEntries_[triOffsets_[i]] / 3];
+    nodeDamage_[i] = damage;
   }
 }
 
 void Solver::checkState(double time) const {
+  // A parallel scan for anything wrong; the serial search below names the first.
+  const auto nt = static_cast<std::int64_t>(tri_.size());
+  const auto nn = static_cast<std::int64_t>(x_.size());
+  int wrong = 0;
+#pragma omp parallel for schedule(static) reduction(| : wrong)
+  for (std::int64_t t = 0; t < nt; ++t) wrong |= bad_[t] != 0;
+#pragma omp parallel for schedule(static) reduction(| : wrong)
+  for (std::int64_t n = 0; n < nn; ++n) wrong |= !std::isfinite(x_[n].sum() + v_[n].sum());
+  if (!wrong) return;
   for (std::size_t t = 0; t < tri_.size(); ++t)
     if (bad_[t]) {
       std::ostringstream msg;
@@ -964,10 +991,10 @@ std::size_t Solver::memoryBytes() const {
          bytes(constraint_) + bytes(id_) + bytes(nodeRho_) + bytes(nodeDamage_) + bytes(tri_) +
          bytes(triMaterial_) + bytes(triBody_) + bytes(surface_) + bytes(area0_) + bytes(mass_) +
          bytes(rho_) + bytes(size_) + bytes(omega2_) + bytes(state_) + bytes(triForce_) +
-         bytes(joint_) + bytes(jointDamage_) + bytes(jointSlip_) + bytes(broken_) +
-         bytes(jointForce_) + bytes(triOffsets_) + bytes(triEntries_) + bytes(jointOffsets_) +
-         bytes(jointEntries_) + bytes(contacts_) + bytes(cellTriangles_) + bytes(surfaceNodes_) +
-         bytes(bad_);
+         bytes(joint_) + bytes(jointDamage_) + bytes(jointSlip_) + bytes(jointMaxDamage_) +
+         bytes(triDamage_) + bytes(broken_) + bytes(jointForce_) + bytes(triOffsets_) +
+         bytes(triEntries_) + bytes(jointOffsets_) + bytes(jointEntries_) + bytes(contacts_) +
+         bytes(cellTriangles_) + bytes(surfaceNodes_) + bytes(bad_);
 }
 
 }  // namespace shatter::fdem

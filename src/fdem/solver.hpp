@@ -154,8 +154,9 @@ class Solver final : public BodySolver<2> {
 
   // Joints.
   std::vector<Joint> joint_;
-  std::vector<double> jointDamage_;  // integrationPoints per joint
-  std::vector<double> jointSlip_;    // plastic slip, integrationPoints per joint
+  std::vector<double> jointDamage_;                 // integrationPoints per joint
+  std::vector<double> jointSlip_;                   // plastic slip, integrationPoints per joint
+  std::vector<double> jointMaxDamage_, triDamage_;  // for the published node damage
   std::vector<std::uint8_t> broken_;
   std::vector<std::array<Vec2, 4>> jointForce_;
 

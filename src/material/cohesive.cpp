@@ -68,7 +68,7 @@ JointTraction CohesiveLaw::traction(const JointKinematics& k, JointHistory& h) c
   const double Dt = slipMax_ > tElastic
                         ? std::max(0.0, (std::abs(k.slip) - tElastic) / (slipMax_ - tElastic))
                         : 0.0;
-  h.damage = std::min(1.0, std::max(h.damage, std::hypot(Dn, Dt)));
+  if (Dn > 0 || Dt > 0) h.damage = std::min(1.0, std::max(h.damage, std::sqrt(Dn * Dn + Dt * Dt)));
 
   const double z = softening(h.damage);
   JointTraction t;

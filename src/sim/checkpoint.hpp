@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Checkpoints: the simulation and the run state as named datasets in one HDF5 file, with a
-// format version, the dimension and the hash of the deck and its preset files. Resuming from a
-// checkpoint of another format, dimension or deck stops with the reason (exit code 2).
+// format version, the dimension and the hash of the deck and its preset files; every dataset
+// carries a checksum (io/hdf5_archive.hpp). Resuming from a checkpoint of another format,
+// dimension or deck, or from a damaged one (a dataset that fails its checksum, a truncated file,
+// a clock that is not finite, arrays of different lengths) stops with the reason (exit code 2).
 #pragma once
 #include <string>
 
@@ -11,7 +13,7 @@
 
 namespace shatter {
 
-inline constexpr std::int64_t kCheckpointFormat = 2;
+inline constexpr std::int64_t kCheckpointFormat = 3;        // 3: a checksum on every dataset
 inline constexpr const char* kCheckpointFile = "state.h5";  // in OUT/checkpoint/
 
 // Writes `path` atomically (the previous checkpoint stays until the new one is complete).
@@ -19,7 +21,8 @@ template <int Dim>
 void writeCheckpoint(const std::string& path, const Config& cfg, const Simulation<Dim>& sim,
                      const RunState<Dim>& rs);
 
-// Restores the simulation and run state; throws InputError when the file cannot be resumed.
+// Restores the simulation and run state; throws InputError naming the file and what is wrong when
+// it cannot be resumed.
 template <int Dim>
 void readCheckpoint(const std::string& path, const Config& cfg, Simulation<Dim>& sim,
                     RunState<Dim>& rs);

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "core/paths.hpp"
+#include "core/range.hpp"
 #include "io/output_file.hpp"
 #include "io/output_folder.hpp"
 #include "sim/checkpoint.hpp"
@@ -62,6 +63,44 @@ FolderLock prepareOutput(const fs::path& out, const RunOptions& opt) {
   return lock;
 }
 
+// A resumed run must have somewhere to go: a finished run continues only to a later --end-time.
+void refuseNothingToRun(double time, const Config& cfg, const RunOptions& opt,
+                        const fs::path& out) {
+  if (time < cfg.endTime * (1 - 1e-12)) return;
+  const std::string reached = "t = " + formatNumber(time) + " s";
+  if (!opt.endTimeGiven)
+    throw InputError("the run in " + out.string() + " has already finished (" + reached +
+                     ", the deck's end_time): give a later --end-time to continue it");
+  if (cfg.endTime < time * (1 - 1e-12))
+    throw InputError("--end-time " + formatNumber(cfg.endTime) +
+                     " s is before the time the run has reached (" + reached +
+                     "): give a later --end-time to continue it");
+  throw InputError("the run in " + out.string() + " has already finished at --end-time (" +
+                   reached + "): give a later --end-time to continue it");
+}
+
+// The last outputs of a run that ends (`code` 0) or is interrupted (130). An interrupted run's
+// checkpoint is written first, as the step loop would have written it: its extra frame and
+// energy row are for the user and are written over when the run is resumed, so that a resumed
+// run's frames, histories and pvd are those of an uninterrupted run.
+template <int Dim>
+void writeLastOutputs(const fs::path& out, const std::string& checkpoint, const Config& cfg,
+                      const Simulation<Dim>& sim, RunState<Dim>& rs, int code) {
+  if (code == 130) {
+    writeCheckpoint(checkpoint, cfg, sim, rs);
+    const auto& e = rs.energy;
+    if (e.empty() || e[e.size() - rs.energyColumns] != sim.time()) recordEnergy(sim, rs);
+    if (rs.frameTimes.empty() || rs.frameTimes.back() != sim.time())
+      writeFrame(out, sim, cfg.fields, rs);
+    return;
+  }
+  recordEnergy(sim, rs);
+  writeFrame(out, sim, cfg.fields, rs);
+  writeCheckpoint(checkpoint, cfg, sim, rs);
+  fs::copy_file(checkpoint, out / ("final_" + std::string(kCheckpointFile)),
+                fs::copy_options::overwrite_existing);
+}
+
 template <int Dim>
 int runDim(const Config& cfg, const RunOptions& opt) {
   const fs::path out = folderPath(opt.outDir);
@@ -79,16 +118,20 @@ int runDim(const Config& cfg, const RunOptions& opt) {
   } catch (const InstabilityError& e) {
     throw InputError(std::string("the deck's initial state cannot be stepped: ") + e.what());
   }
-  const FolderLock lock = prepareOutput(out, opt);
-  for (const auto& m : cfg.materials)
-    for (const auto& c : m.citations) std::cerr << "material " << m.name << ": " << c << '\n';
-
   rs.schedule.every = cfg.outputEvery;
   rs.schedule.endTime = cfg.endTime;
   if (opt.resume) {
     // The checkpoint holds the solvers' state with their rates: the next step continues exactly.
+    // It is read and checked before the folder is touched, so a refusal leaves the run as it was.
     readCheckpoint(checkpoint, cfg, sim, rs);
+    refuseNothingToRun(sim.time(), cfg, opt, out);
     rs.schedule.continueAfter(sim.time());
+  }
+  const FolderLock lock = prepareOutput(out, opt);
+  for (const auto& m : cfg.materials)
+    for (const auto& c : m.citations) std::cerr << "material " << m.name << ": " << c << '\n';
+
+  if (opt.resume) {
     std::cerr << "resumed at t = " << sim.time() << " s, step " << sim.steps() << '\n';
   } else {
     const auto e = sim.energy();
@@ -143,14 +186,8 @@ int runDim(const Config& cfg, const RunOptions& opt) {
   outcome.stepsThisSession = sim.steps() - startSteps;
 
   try {
-    if (outcome.code == 0 || outcome.code == 130) {
-      recordEnergy(sim, rs);
-      writeFrame(out, sim, cfg.fields, rs);
-      writeCheckpoint(checkpoint, cfg, sim, rs);
-      if (outcome.code == 0)
-        fs::copy_file(checkpoint, out / ("final_" + std::string(kCheckpointFile)),
-                      fs::copy_options::overwrite_existing);
-    }
+    if (outcome.code == 0 || outcome.code == 130)
+      writeLastOutputs(out, checkpoint, cfg, sim, rs, outcome.code);
     writeHistories(out, rs);
     const auto summary = makeSummary(cfg, sim, rs, outcome);
     writeFileAtomically((out / "summary.json").string(),

@@ -10,9 +10,10 @@ namespace shatter {
 
 struct RunOptions {
   std::string outDir;
-  int threads = 0;      // 0: OpenMP default
-  bool force = false;   // replace an existing output folder
-  bool resume = false;  // continue from outDir/checkpoint/state.h5
+  int threads = 0;            // 0: OpenMP default
+  bool force = false;         // replace an existing output folder
+  bool resume = false;        // continue from outDir/checkpoint/state.h5
+  bool endTimeGiven = false;  // the end time is --end-time's, not the deck's
   bool plots = true;
 };
 

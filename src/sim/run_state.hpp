@@ -3,6 +3,8 @@
 // written, the output schedule and the reference values of the conservation errors. Saved in
 // and restored from the checkpoint with the solvers.
 #pragma once
+#include <cmath>
+#include <string>
 #include <vector>
 
 #include "sim/gauges.hpp"
@@ -57,26 +59,51 @@ struct RunState {
       out.put(key + "/samples", g.samples);
     }
   }
+  // Restores what save() wrote; refuses histories that do not fit together (a row cut short,
+  // a time that is not finite or goes back).
   void restore(const ArchiveReader& in) {
     schedule.next = in.getScalar<double>("run/next_output");
     initialEnergy = in.getScalar<double>("run/initial_energy");
-    std::vector<Eigen::Vector3d> m;
-    in.get("run/initial_momentum", m);
-    initialMomentum = m.at(0);
+    initialMomentum = single<Eigen::Vector3d>(in, "run/initial_momentum");
     momentumScale = in.getScalar<double>("run/momentum_scale");
     in.get("run/energy", energy);
     energyColumns =
         in.has("run/energy_columns") ? in.getScalar<std::int32_t>("run/energy_columns") : 4;
+    if (energyColumns != 4 && energyColumns != 7)
+      in.refuse("run/energy_columns is " + std::to_string(energyColumns) + ", not 4 or 7");
+    checkRows(in, "run/energy", energy, energyColumns);
     if (in.has("run/history")) in.get("run/history", history);
     in.get("run/frame_times", frameTimes);
+    checkRows(in, "run/frame_times", frameTimes, 1);
+    if (!std::isfinite(schedule.next)) in.refuse("run/next_output is not finite");
     for (auto& g : gauges) {
       const std::string key = "gauges/" + g.config.name;
       g.pointId = in.getScalar<std::int64_t>(key + "/point_id");
-      std::vector<Vec<Dim>> point;
-      in.get(key + "/point", point);
-      g.point = point.at(0);
+      g.point = single<Vec<Dim>>(in, key + "/point");
       in.get(key + "/samples", g.samples);
+      checkRows(in, key + "/samples", g.samples, Gauge<Dim>::kColumns);
     }
+  }
+
+ private:
+  template <class Item>
+  static Item single(const ArchiveReader& in, const std::string& name) {
+    std::vector<Item> v;
+    in.get(name, v);
+    if (v.size() != 1) in.refuse("dataset '" + name + "' is not a single value");
+    return v[0];
+  }
+  // Rows of `columns` values whose first column, the time, is finite and never decreases.
+  static void checkRows(const ArchiveReader& in, const std::string& name,
+                        const std::vector<double>& rows, int columns) {
+    const auto c = static_cast<std::size_t>(columns);
+    if (rows.size() % c != 0)
+      in.refuse("dataset '" + name + "' holds " + std::to_string(rows.size()) +
+                " values, not whole rows of " + std::to_string(c));
+    for (std::size_t r = 0; r < rows.size(); r += c)
+      if (!std::isfinite(rows[r]) || (r > 0 && rows[r] < rows[r - c]))
+        in.refuse("dataset '" + name + "' has a time that is not finite or goes back in row " +
+                  std::to_string(r / c));
   }
 };
 

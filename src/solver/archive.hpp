@@ -72,6 +72,8 @@ class ArchiveReader {
   virtual void read(const std::string& name, ScalarType type, std::size_t components,
                     void* data) const = 0;
   virtual bool has(const std::string& name) const = 0;
+  // Throws InputError naming the archive: for saved state that is inconsistent or out of range.
+  [[noreturn]] virtual void refuse(const std::string& reason) const = 0;
 
   template <class Item>
   void get(const std::string& name, std::vector<Item>& v) const {
@@ -84,7 +86,7 @@ class ArchiveReader {
   T getScalar(const std::string& name) const {
     std::vector<T> v;
     get(name, v);
-    if (v.size() != 1) throwShape(name);
+    if (v.size() != 1) refuse("dataset '" + name + "' is not a single value");
     return v[0];
   }
   std::string getText(const std::string& name) const {
@@ -92,9 +94,6 @@ class ArchiveReader {
     get(name, bytes);
     return std::string(bytes.begin(), bytes.end());
   }
-
- protected:
-  virtual void throwShape(const std::string& name) const = 0;
 };
 
 }  // namespace shatter

@@ -84,9 +84,28 @@ void SphBodies<Dim>::save(ArchiveWriter& out) const {
 template <int Dim>
 void SphBodies<Dim>::restore(const ArchiveReader& in, double time, double dt, long steps) {
   auto& p = solver_.particles();
-  p.forEachSharedField([&](const char* name, auto& f) { in.get("sph/" + std::string(name), f); });
-  p.forEachRealField([&](const char* name, auto& f) { in.get("sph/" + std::string(name), f); });
-  p.nReal = p.id.size();
+  // The deck builds the same particles every time, so its checkpoint holds as many; indices
+  // into the materials and bodies are checked before any loop uses them.
+  const std::size_t built = p.nReal;
+  const auto check = [&](const char* name, const auto& f) {
+    if (f.size() != built)
+      in.refuse("dataset 'sph/" + std::string(name) + "' has " + std::to_string(f.size()) +
+                " rows; the deck builds " + std::to_string(built) + " SPH particles");
+  };
+  p.forEachSharedField([&](const char* name, auto& f) {
+    in.get("sph/" + std::string(name), f);
+    check(name, f);
+  });
+  p.forEachRealField([&](const char* name, auto& f) {
+    in.get("sph/" + std::string(name), f);
+    check(name, f);
+  });
+  const auto materials = static_cast<std::int32_t>(solver_.materials().size());
+  for (std::size_t i = 0; i < built; ++i)
+    if (p.material[i] < 0 || p.material[i] >= materials || p.body[i] < 0)
+      in.refuse("dataset 'sph/material' or 'sph/body' has an index out of range at particle " +
+                std::to_string(i));
+  p.nReal = built;
   solver_.restoreClock(time, dt, steps, in.getScalar<std::int64_t>("sph/last_sort_step"));
 }
 

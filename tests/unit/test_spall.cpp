@@ -63,16 +63,33 @@ TEST(Spall, PullBackOfASyntheticTraceGivesSeed003Eq3) {
   std::printf("synthetic pull-back: spall strength %.3f MPa\n", r.strength * 1e-6);
 }
 
-TEST(Spall, NoPullBackWithoutReacceleration) {
+TEST(Spall, NoPullBackWithoutADrop) {
   // Rise to 82 m/s and hold: no drop, no minimum.
   const Trace plateau = piecewiseLinear({{0.0, 0.0}, {1e-6, 82.0}, {10e-6, 82.0}}, 1e-9);
   EXPECT_FALSE(
       spallFromInterfaceVelocity(plateau.time, plateau.speed, kZTarget, kZWindow).pullBack);
-  // Rise, fall by 40 % and stay there: a drop but no re-acceleration.
-  const Trace fall = piecewiseLinear({{0.0, 0.0}, {1e-6, 82.0}, {3e-6, 49.0}, {10e-6, 49.0}}, 1e-9);
-  const SpallResult r = spallFromInterfaceVelocity(fall.time, fall.speed, kZTarget, kZWindow);
-  EXPECT_FALSE(r.pullBack);
-  EXPECT_DOUBLE_EQ(r.vMax, 82.0);
+  // Rise, fall by 40 % too late for a plateau as long as the fall to be recorded: no pull-back.
+  const Trace late = piecewiseLinear({{0.0, 0.0}, {1e-6, 82.0}, {8e-6, 82.0}, {10e-6, 49.0}}, 1e-9);
+  EXPECT_FALSE(spallFromInterfaceVelocity(late.time, late.speed, kZTarget, kZWindow).pullBack);
+}
+
+TEST(Spall, APlateauAfterTheFallIsThePullBack) {
+  // Behind a window: rise to 82 m/s, fall to 50 m/s between 5 and 6 us, hold until 9 us, then
+  // fall again to 30 m/s (the spalled layer rings). V_min is the plateau's 50 m/s at 6 us, not
+  // the later, lower speed.
+  const Trace t = piecewiseLinear({{0.0, 0.0},
+                                   {3e-6, 0.0},
+                                   {4e-6, 82.0},
+                                   {5e-6, 82.0},
+                                   {6e-6, 50.0},
+                                   {9e-6, 50.0},
+                                   {10e-6, 30.0},
+                                   {12e-6, 30.0}},
+                                  1e-9);
+  const SpallResult r = spallFromInterfaceVelocity(t.time, t.speed, kZTarget, kZWindow);
+  EXPECT_TRUE(r.pullBack);
+  EXPECT_DOUBLE_EQ(r.vMin, 50.0);
+  EXPECT_NEAR(r.tMin, 6e-6, 1e-15);
 }
 
 TEST(Spall, RejectsAnEmptyOrMismatchedTrace) {
