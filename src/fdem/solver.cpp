@@ -445,6 +445,16 @@ void Solver::triangleForces(double time, double dt) {
     PointKinematics kin;
     kin.D = embed3<2>(0.5 * (L + L.transpose()));
     kin.W = embed3<2>(0.5 * (L - L.transpose()));
+    // dF = I + sum_a (x_a^{n+1} - x_a^n) (x) grad_n N_a, the start-of-step gradients.
+    if (dt > 0) {
+      std::array<Vec2, 3> gStart;
+      Vec2 xs[3];
+      for (int k = 0; k < 3; ++k) xs[k] = x_[n[k]] - dt * v_[n[k]];
+      shapeGradients(xs[0], xs[1], xs[2], gStart);
+      Mat<2> dF = Mat<2>::Identity();
+      for (int k = 0; k < 3; ++k) dF += (dt * v_[n[k]]) * gStart[k].transpose();
+      kin.dF.topLeftCorner<2, 2>() = dF;
+    }
     kin.rho = rho_[t];
     kin.dt = dt;
     kin.h = size_[t];

@@ -16,10 +16,14 @@ namespace shatter {
 struct PointKinematics {
   Mat3 D = Mat3::Zero();  // rate of deformation, sym(L), 1/s
   Mat3 W = Mat3::Zero();  // spin, skew(L), 1/s
-  double rho = 0;         // current density, kg/m^3
-  double dt = 0;          // step, s
-  double h = 0;           // cell size (particle spacing, element length), m
-  double time = 0;        // time at the end of the step, s (programmed burn)
+  // Increment of the deformation gradient over the step, dF = dx_{n+1} / dx_n (F_{n+1} = dF F_n):
+  // exact from the nodes of an element (FDEM triangles), I + dt L for a particle. No model uses
+  // it yet; hyperelastic and total-Lagrangian models will.
+  Mat3 dF = Mat3::Identity();
+  double rho = 0;   // current density, kg/m^3
+  double dt = 0;    // step, s
+  double h = 0;     // cell size (particle spacing, element length), m
+  double time = 0;  // time at the end of the step, s (programmed burn)
 };
 
 // History of one material point. The solver integrates the specific internal energy `e`

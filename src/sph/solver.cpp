@@ -387,6 +387,7 @@ void Solver<Dim>::updateMaterials(double time, double dt) {
       k.D = embed3<Dim>(0.5 * (L + L.transpose()));
       k.W = embed3<Dim>(0.5 * (L - L.transpose()));
     }
+    k.dF = Mat3::Identity() + dt * (k.D + k.W);  // I + dt L, the hoop stretch included
     k.rho = p_.rho[i];
     k.dt = dt;
     k.h = p_.h[i] / options_.hFactor;
