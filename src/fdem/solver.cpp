@@ -559,28 +559,39 @@ void Solver::jointForces() {
 }
 
 double Solver::jointElasticEnergy() const {
+  // Sums over fixed blocks of joints, added in block order: the same on any thread count.
   const int ng = static_cast<int>(gaussS_.size());
-  double total = 0;
-  for (std::size_t j = 0; j < joint_.size(); ++j) {
-    const Joint& jt = joint_[j];
-    const Vec2& a1 = x_[jt.node[0]];
-    const Vec2& b1 = x_[jt.node[1]];
-    const Vec2& a2 = x_[jt.node[2]];
-    const Vec2& b2 = x_[jt.node[3]];
-    const JointFrame fr = frameOf(a1, b1, a2, b2);
-    for (int q = 0; q < ng; ++q) {
-      const JointKinematics k = kinematicsAt(a1, b1, a2, b2, fr, gaussS_[q]);
-      double e;
-      if (jt.law < 0) {
-        e = 0.5 * jt.penalty * (k.opening * k.opening + k.slip * k.slip);
-      } else {
-        const bool facing = std::abs(k.slip) < jt.length0 && std::abs(k.opening) < jt.length0;
-        const JointHistory h{jointDamage_[j * ng + q], jointSlip_[j * ng + q]};
-        e = broken_[j] && !facing ? 0.0 : laws_[jt.law].recoverableEnergy(k, h);
+  constexpr std::int64_t kBlock = 2048;
+  const auto nj = static_cast<std::int64_t>(joint_.size());
+  const std::int64_t blocks = (nj + kBlock - 1) / kBlock;
+  std::vector<double> sums(static_cast<std::size_t>(blocks), 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t blk = 0; blk < blocks; ++blk) {
+    double total = 0;
+    for (std::int64_t j = blk * kBlock; j < std::min(nj, (blk + 1) * kBlock); ++j) {
+      const Joint& jt = joint_[j];
+      const Vec2& a1 = x_[jt.node[0]];
+      const Vec2& b1 = x_[jt.node[1]];
+      const Vec2& a2 = x_[jt.node[2]];
+      const Vec2& b2 = x_[jt.node[3]];
+      const JointFrame fr = frameOf(a1, b1, a2, b2);
+      for (int q = 0; q < ng; ++q) {
+        const JointKinematics k = kinematicsAt(a1, b1, a2, b2, fr, gaussS_[q]);
+        double e;
+        if (jt.law < 0) {
+          e = 0.5 * jt.penalty * (k.opening * k.opening + k.slip * k.slip);
+        } else {
+          const bool facing = std::abs(k.slip) < jt.length0 && std::abs(k.opening) < jt.length0;
+          const JointHistory h{jointDamage_[j * ng + q], jointSlip_[j * ng + q]};
+          e = broken_[j] && !facing ? 0.0 : laws_[jt.law].recoverableEnergy(k, h);
+        }
+        total += gaussW_[q] * fr.length * e;
       }
-      total += gaussW_[q] * fr.length * e;
     }
+    sums[blk] = total;
   }
+  double total = 0;
+  for (const double s : sums) total += s;
   return total;
 }
 
