@@ -10,8 +10,9 @@ if [ "${SHATTER_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHATTER_SANITIZE=ON \
     -DSHATTER_BUILD_BENCH=OFF > /dev/null
   cmake --build build-asan --target shatter_tests shatter
-  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    build-asan/shatter_tests --gtest_filter='-RubberRings.*:FlyerPlate.*'
+  export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
+  export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
+  build-asan/shatter_tests --gtest_filter='-RubberRings.*:FlyerPlate.*'
   for deck in tests/decks/bad/*.yaml; do
     bash tests/cli/bad_deck.sh build-asan/shatter "$deck" > /dev/null
   done

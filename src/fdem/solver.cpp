@@ -993,9 +993,7 @@ std::vector<std::pair<std::string, double>> Solver::history() const {
       {"broken_joints", static_cast<double>(broken)},
       {"new_cracks", static_cast<double>(broken - initiallyBroken_)},
       {"crack_length_m", length},
-      {"contacts", static_cast<double>(contacts_.size())},
-      {"bytes_per_triangle",
-       tri_.empty() ? 0.0 : static_cast<double>(memoryBytes()) / static_cast<double>(tri_.size())}};
+      {"contacts", static_cast<double>(contacts_.size())}};
 }
 
 PhaseSeconds Solver::phaseSeconds() const {
