@@ -622,7 +622,10 @@ void Solver::findContacts(double dt) {
       cell = std::max(cell, (x_[tri_[t][(k + 1) % 3]] - x_[tri_[t][k]]).cwiseAbs().maxCoeff());
   if (cell == 0) return;
   auto key = [](std::int64_t ix, std::int64_t iy) {
-    return (ix + (1ll << 31)) << 32 | ((iy + (1ll << 31)) & 0xffffffffll);
+    // Unsigned arithmetic: the 32-bit offsets of both indices packed into one key.
+    const auto ux = static_cast<std::uint64_t>(ix + (std::int64_t{1} << 31)) & 0xffffffffull;
+    const auto uy = static_cast<std::uint64_t>(iy + (std::int64_t{1} << 31)) & 0xffffffffull;
+    return static_cast<std::int64_t>((ux << 32) | uy);
   };
   auto index = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell)); };
   for (const int t : surfaceTris_) {
@@ -987,13 +990,12 @@ std::vector<std::pair<std::string, double>> Solver::history() const {
   double length = 0;
   for (std::size_t j = 0; j < joint_.size(); ++j)
     if (broken_[j]) ++broken, length += joint_[j].length0;
-  return {
-      {"triangles", static_cast<double>(tri_.size())},
-      {"joints", static_cast<double>(joint_.size())},
-      {"broken_joints", static_cast<double>(broken)},
-      {"new_cracks", static_cast<double>(broken - initiallyBroken_)},
-      {"crack_length_m", length},
-      {"contacts", static_cast<double>(contacts_.size())}};
+  return {{"triangles", static_cast<double>(tri_.size())},
+          {"joints", static_cast<double>(joint_.size())},
+          {"broken_joints", static_cast<double>(broken)},
+          {"new_cracks", static_cast<double>(broken - initiallyBroken_)},
+          {"crack_length_m", length},
+          {"contacts", static_cast<double>(contacts_.size())}};
 }
 
 PhaseSeconds Solver::phaseSeconds() const {
