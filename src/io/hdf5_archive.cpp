@@ -87,11 +87,16 @@ void* imageRealloc(void* old, std::size_t bytes, H5FD_file_image_op_t, void* ima
   if (p) static_cast<Hdf5FileImage*>(image)->allocated = bytes;
   return p;
 }
+// The core driver may close an image more than once for one file (a small one made while the
+// file is created, then the file's own): the last one closed is the file, earlier ones are freed.
 herr_t imageFree(void* p, H5FD_file_image_op_t op, void* image) {
-  if (op == H5FD_FILE_IMAGE_OP_FILE_CLOSE)
-    static_cast<Hdf5FileImage*>(image)->data = p;
-  else
+  if (op == H5FD_FILE_IMAGE_OP_FILE_CLOSE) {
+    auto& img = *static_cast<Hdf5FileImage*>(image);
+    if (img.data != p) std::free(img.data);
+    img.data = p;
+  } else {
     std::free(p);
+  }
   return 0;
 }
 void* imageShare(void* image) {
