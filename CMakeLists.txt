@@ -70,6 +70,14 @@ foreach(script ${SHATTER_CLI_TESTS})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 endforeach()
 
+# The deck fuzzer's short mode (300 mutated example decks, checked, some run a few steps); its
+# long mode runs locally: tests/fuzz/fuzz_decks.py build/shatter . --cases 10000 --seed 0.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME fuzz.decks
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_decks.py
+                 $<TARGET_FILE:shatter> ${CMAKE_SOURCE_DIR} --cases 300)
+set_tests_properties(fuzz.decks PROPERTIES TIMEOUT 600)
+
 if(SHATTER_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB SHATTER_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)

@@ -3,6 +3,7 @@
 #include <yaml-cpp/exceptions.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 #include <thread>
 
@@ -77,14 +78,20 @@ int main(int argc, char** argv) {
     }
     if (*check) {
       const auto cfg = shatter::readDeck(checkDeck);
+      for (const auto& w : cfg.warnings) std::cerr << "warning: " << w << '\n';
       std::cout << checkDeck << ": ok (" << cfg.bodies.size() << " bodies, " << cfg.materials.size()
                 << " materials, "
                 << (cfg.axisymmetric ? std::string("axisymmetric")
                                      : std::to_string(cfg.dimension) + "D")
-                << ")\n";
+                << ", about ";
+      if (cfg.size.particles > 0 || cfg.size.elements == 0)
+        std::cout << std::llround(cfg.size.particles) << " particles, ";
+      if (cfg.size.elements > 0) std::cout << std::llround(cfg.size.elements) << " elements, ";
+      std::cout << std::llround(std::ceil(cfg.size.bytes / 1e6)) << " MB)\n";
       return 0;
     }
     auto cfg = shatter::readDeck(deck);
+    for (const auto& w : cfg.warnings) std::cerr << "warning: " << w << '\n';
     if (!endTime.empty()) {
       try {
         cfg.endTime = shatter::parseAs(endTime, shatter::dim::time);
@@ -123,8 +130,18 @@ int main(int argc, char** argv) {
   } catch (const shatter::OutputError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 4;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory: the run needs more than this machine (or the process's "
+                 "limit) gives it; `shatter check` estimates what a deck needs\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
+    return 1;
+  } catch (const std::string& message) {  // the Gmsh SDK throws its messages as strings
+    std::cerr << "error: " << message << '\n';
+    return 1;
+  } catch (...) {
+    std::cerr << "error: an internal error of unknown kind; please report the deck\n";
     return 1;
   }
 }

@@ -80,6 +80,13 @@ struct SpallConfig {
   std::optional<double> experimentStrength, experimentPlane;  // Pa; m above the rear face
 };
 
+// What a deck asks for, estimated from its shapes before anything is built (io/deck_limits.hpp).
+struct SizeEstimate {
+  double particles = 0;  // SPH particles, before the boundaries clip the bodies
+  double elements = 0;   // FDEM triangles
+  double bytes = 0;      // memory of a run
+};
+
 struct Config {
   std::string file, problem, deckText;
   int dimension = 2;
@@ -102,6 +109,8 @@ struct Config {
   std::vector<DetonationConfig> detonations;
 
   std::vector<std::string> presetFiles;  // the material presets the deck uses
+  SizeEstimate size;
+  std::vector<std::string> warnings;  // io/deck_warnings.hpp: printed, and in summary.json
 
   int bodyIndex(const std::string& name) const;
   // FNV-1a 64 of the deck text and of each preset file it uses (name and text), hex.

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "io/config.hpp"
+#include "io/deck_limits.hpp"
+#include "io/deck_warnings.hpp"
 #include "io/fdem_deck.hpp"
 #include "io/material_reader.hpp"
 #include "io/output_folder.hpp"
@@ -209,8 +211,9 @@ Config readDeck(const std::string& path) {
       if (!findSolver(b.solver))
         r.fail(sn, "unknown solver '" + b.solver + "' (known: " + solverNames() + ")");
     }
+    // 1 nm to 1000 km: below, a particle's mass and smoothing length approach underflow.
     b.resolution = r.quantity(r.require(n, "resolution", "body '" + b.name + "'"), dim::length,
-                              "resolution", Range::positive());
+                              "resolution", Range{1e-9, 1e6});
     b.shape = readShape(r, n, D, b.name);
     if (cfg.axisymmetric) checkRadius(r, n, b.shape, b.name);
     if (n["velocity"]) b.velocity = r.vector(n["velocity"], D, dim::velocity, "velocity");
@@ -231,6 +234,10 @@ Config readDeck(const std::string& path) {
         k[m] = cfg.bodyIndex(r.text(pair[m], "body"));
         if (k[m] < 0) r.fail(pair[m], "unknown body '" + pair[m].Scalar() + "'");
       }
+      if (k[0] == k[1])
+        r.fail(pair[1], "body '" + pair[1].Scalar() +
+                            "' is bonded to itself: a bonded pair "
+                            "names two different bodies");
       cfg.bonded.emplace_back(k[0], k[1]);
     }
   }
@@ -411,6 +418,8 @@ Config readDeck(const std::string& path) {
       cfg.spall = sc;
     }
   }
+  cfg.size = checkDeckLimits(cfg);
+  cfg.warnings = deckWarnings(cfg);
   return cfg;
 }
 

@@ -6,23 +6,10 @@
 #include <limits>
 
 #include "geometry/shapes.hpp"
+#include "io/deck_shapes.hpp"
 #include "sim/solver_registry.hpp"
 
 namespace shatter {
-
-namespace {
-
-template <int Dim>
-Shape<Dim> toShape(const ShapeSpec& spec) {
-  if (const auto* b = std::get_if<BoxSpec>(&spec))
-    return Box<Dim>{b->lo.head<Dim>(), b->hi.head<Dim>()};
-  if (const auto* s = std::get_if<SphereSpec>(&spec))
-    return Sphere<Dim>{s->center.head<Dim>(), s->radius, s->innerRadius};
-  const auto& c = std::get<CylinderSpec>(spec);
-  return Cylinder<Dim>{c.base.head<Dim>(), c.axis.head<Dim>().normalized(), c.radius, c.length};
-}
-
-}  // namespace
 
 template <int Dim>
 sph::Solver<Dim> buildSolver(const Config& cfg) {

@@ -99,6 +99,7 @@ nlohmann::ordered_json makeSummary(const Config& cfg, const Simulation<Dim>& sim
   j["problem"] = cfg.problem;
   j["status"] = outcome.status;
   if (!outcome.message.empty()) j["message"] = outcome.message;
+  if (!cfg.warnings.empty()) j["warnings"] = cfg.warnings;
   j["version"] = SHATTER_VERSION;
   j["deck"] = cfg.file;
   j["deck_hash"] = cfg.deckHash();

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/error.hpp"
+#include "core/range.hpp"
+
 namespace shatter::sph {
 
 namespace {
@@ -18,9 +21,11 @@ struct Grid {
 
   std::array<std::int64_t, Dim> coords(const Vec<Dim>& p) const {
     std::array<std::int64_t, Dim> c{};
-    for (int d = 0; d < Dim; ++d)
-      c[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>((p[d] - origin[d]) / cell), 0,
-                                      n[d] - 1);
+    for (int d = 0; d < Dim; ++d) {
+      // Clamped as a double: a position off the grid (or NaN) has no integer cell to convert to.
+      const double k = (p[d] - origin[d]) / cell;
+      c[d] = k >= 0 ? static_cast<std::int64_t>(std::min(k, static_cast<double>(n[d] - 1))) : 0;
+    }
     return c;
   }
   std::int64_t flat(const std::array<std::int64_t, Dim>& c) const {
@@ -40,20 +45,37 @@ struct Grid {
 template <int Dim>
 Grid<Dim> makeGrid(const std::vector<Vec<Dim>>& x, double cell) {
   Grid<Dim> g;
+  g.origin = Vec<Dim>::Zero();
+  if (x.empty()) {
+    g.n.fill(1);
+    return g;
+  }
   Vec<Dim> lo = x.front(), hi = x.front();
-  for (const auto& p : x) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  bool finite = true;
+  for (const auto& p : x)
+    lo = lo.cwiseMin(p), hi = hi.cwiseMax(p), finite = finite && p.allFinite();
   g.cell = cell;
+  // A cell that is not a positive finite length, or positions that are not finite, have no
+  // grid (the enlargement below would never end): the solver's checks stop such a run first.
+  if (!(std::isfinite(cell) && cell > 0 && finite))
+    throw InstabilityError("neighbour search: cell size " + formatNumber(cell) +
+                           " m or particle positions not finite");
   const double limit = 4.0 * static_cast<double>(x.size()) + 64.0;
   for (;;) {
     // The origin sits on a multiple of the cell size, so grids of equal cell size coincide
-    // (the space-filling-curve sort and the search then see the same cells).
-    for (int d = 0; d < Dim; ++d) g.origin[d] = std::floor(lo[d] / g.cell) * g.cell;
+    // (the space-filling-curve sort and the search then see the same cells). Cells are counted
+    // as doubles, so that a grid too fine to index is enlarged before any integer holds it.
+    std::array<double, Dim> n{};
     double cells = 1;
     for (int d = 0; d < Dim; ++d) {
-      g.n[d] = static_cast<std::int64_t>((hi[d] - g.origin[d]) / g.cell) + 1;
-      cells *= static_cast<double>(g.n[d]);
+      g.origin[d] = std::floor(lo[d] / g.cell) * g.cell;
+      n[d] = std::floor((hi[d] - g.origin[d]) / g.cell) + 1;
+      cells *= n[d];
     }
-    if (cells <= limit) return g;
+    if (cells <= limit) {
+      for (int d = 0; d < Dim; ++d) g.n[d] = static_cast<std::int64_t>(n[d]);
+      return g;
+    }
     g.cell *= 1.5;
   }
 }

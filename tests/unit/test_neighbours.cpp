@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <set>
 
+#include "core/error.hpp"
 #include "sph/neighbours.hpp"
 
 using namespace shatter;
@@ -51,4 +53,21 @@ TEST(CellList, MatchesBruteForce2D) {
 }
 TEST(CellList, MatchesBruteForce3D) {
   compareWithBruteForce<3>(20000, 3000, 8e-4, 2);
+}
+
+// Points 10^20 m apart give a grid far too fine to index: it is enlarged before its cell counts
+// become integers, and the pair that is close is still found. A cell size of zero or a position
+// that is not finite stops the search with an InstabilityError instead of looping for ever.
+TEST(CellList, FarApartPointsAndNonFiniteInputs) {
+  std::vector<Vec<3>> x = {Vec<3>(0, 0, 0), Vec<3>(1e-4, 0, 0), Vec<3>(1e20, -1e20, 1e20)};
+  std::vector<double> radius(3, 1e-4);
+  sph::CellList<3> cells;
+  sph::NeighbourList list;
+  cells.build(x, radius, 3, list);
+  ASSERT_EQ(list.count(0), 1u);
+  EXPECT_EQ(list.index[list.offset[0]], 1u);
+  EXPECT_EQ(list.count(2), 0u);
+  EXPECT_THROW(cells.build(x, std::vector<double>(3, 0.0), 3, list), InstabilityError);
+  x[1][0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(cells.build(x, radius, 3, list), InstabilityError);
 }

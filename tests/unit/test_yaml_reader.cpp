@@ -97,3 +97,28 @@ TEST(YamlReader, NodesOfTheWrongKindAreRefusedWhereTheyAre) {
   EXPECT_TRUE(has(table, "deck.yaml:1:6:")) << table;
   EXPECT_FALSE(has(table, "not an InputError")) << table;
 }
+
+TEST(InputError, MessagesDoNotEchoLongInputWhole) {
+  std::string name;
+  for (int k = 0; k < 500; ++k) name += "\xc3\xa9";  // é, two bytes in UTF-8
+  const YAML::Node root = loadYaml("{" + name + ": 1}\n", "deck.yaml");
+  const YamlReader r("deck.yaml");
+  try {
+    r.allowKeys(root, {"problem"}, "the deck");
+    ADD_FAILURE() << "an unknown key was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_LT(m.size(), 300u) << m;
+    EXPECT_TRUE(has(m, "deck.yaml:1:2: unknown key '")) << m;
+    EXPECT_TRUE(has(m, "...(502 characters) in the deck (allowed: problem)")) << m;
+  }
+  std::string words;
+  for (int k = 0; k < 2000; ++k) words += "a ";
+  const std::string m = InputError("unknown body '" + words + "' (known: target)").what();
+  EXPECT_LE(m.size(), 620u);
+  EXPECT_TRUE(has(m, "unknown body 'a a")) << m;
+  EXPECT_TRUE(has(m, " [...] ")) << m;
+  EXPECT_TRUE(has(m, "' (known: target)")) << m;
+  const std::string ordinary(500, 'x');
+  EXPECT_EQ(InputError(ordinary).what(), ordinary);
+}
