@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/types.hpp"
 #include "fdem/options.hpp"
+#include "fem/options.hpp"
 #include "material/material.hpp"
 #include "sph/solver.hpp"
 
@@ -96,6 +97,7 @@ struct Config {
   double endTime = 0;
   sph::Options sph;
   fdem::Options fdem;
+  fem::Options fem;
   std::vector<Material> materials;
   std::vector<BodyConfig> bodies;
   std::vector<BoundaryConfig> boundaries;

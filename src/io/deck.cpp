@@ -6,10 +6,12 @@
 #include <map>
 #include <sstream>
 
+#include "fem/build.hpp"
 #include "io/config.hpp"
 #include "io/deck_limits.hpp"
 #include "io/deck_warnings.hpp"
 #include "io/fdem_deck.hpp"
+#include "io/fem_deck.hpp"
 #include "io/material_reader.hpp"
 #include "io/output_folder.hpp"
 #include "sim/solver_registry.hpp"
@@ -155,7 +157,7 @@ Config readDeck(const std::string& path) {
   if (!root.IsMap()) throw InputError("a deck must be a map of keys", {path, 1, 1});
   r.allowKeys(root,
               {"problem", "description", "dimension", "end_time", "bodies", "boundaries", "gauges",
-               "output", "checkpoint", "sph", "fdem", "analysis", "bonded", "detonation"},
+               "output", "checkpoint", "sph", "fdem", "fem", "analysis", "bonded", "detonation"},
               "the deck");
   cfg.problem = root["problem"] ? r.text(root["problem"], "problem") : "unnamed";
   if (const std::string why = whyNotFolderName(cfg.problem); !why.empty())
@@ -172,6 +174,7 @@ Config readDeck(const std::string& path) {
   if (root["sph"]) readSph(r, root["sph"], cfg.sph);
   cfg.sph.axisymmetric = cfg.axisymmetric;
   if (root["fdem"]) readFdemOptions(r, root["fdem"], cfg.fdem);
+  if (root["fem"]) readFemOptions(r, root["fem"], cfg.fem);
 
   const YAML::Node bodies = r.require(root, "bodies", "the deck");
   if (!bodies.IsMap() || bodies.size() == 0) r.fail(bodies, "bodies must be a map of named bodies");
@@ -220,6 +223,24 @@ Config readDeck(const std::string& path) {
     b.internalEnergy =
         r.quantity(n, "internal_energy", dim::specific_energy, Range::nonNegative(), 0.0);
     readFdemBody(r, n, b);
+    if (b.solver != "fem" && cfg.materials[b.material].erosion.any())
+      r.fail(matNode, "erosion deletes finite elements: it applies to a body with solver: fem");
+    if (b.solver == "fem") {
+      // Refused here, so that `shatter check` refuses them too.
+      const YAML::Node sn = n["solver"];
+      if (D != 3 || cfg.axisymmetric)
+        r.fail(sn, "solver fem runs in 3D (hex8 elements): the deck needs dimension: 3");
+      if (std::holds_alternative<SphereSpec>(b.shape))
+        r.fail(sn,
+               "an FEM body is a box or a cylinder (hex8 meshes); a sphere needs the tet4 "
+               "element, which does not exist yet");
+      for (const auto& other : cfg.bodies)
+        if (other.solver == "fem")
+          r.fail(sn,
+                 "FEM contact between bodies does not exist yet, so a run holds one FEM body "
+                 "('" +
+                     other.name + "' is one)");
+    }
     cfg.bodies.push_back(b);
   }
 
@@ -308,6 +329,10 @@ Config readDeck(const std::string& path) {
       std::none_of(cfg.boundaries.begin(), cfg.boundaries.end(),
                    [](const BoundaryConfig& b) { return b.axis == 0 && b.position == 0; }))
     cfg.boundaries.push_back({0, 0.0, false, r.where(dimNode)});
+  // An FEM body's mesh is made and checked now (clipped by the planes above), so that `shatter
+  // check` refuses what the run would.
+  for (const auto& b : cfg.bodies)
+    if (b.solver == "fem") fem::meshBody(cfg, b);
 
   if (const auto gs = root["gauges"]) {
     if (!gs.IsMap()) r.fail(gs, "gauges must be a map of named gauges");

@@ -279,6 +279,22 @@ JointProperties readJoints(const YamlReader& r, const YAML::Node& n) {
   return j;
 }
 
+ErosionCriteria readErosion(const YamlReader& r, const YAML::Node& n) {
+  r.allowKeys(n, {"plastic_strain", "damage", "principal_strain", "time_step"}, "erosion");
+  ErosionCriteria e;
+  const double never = ErosionCriteria::kNever;
+  e.plasticStrain = r.quantity(n, "plastic_strain", dim::none, Range{0.0, 1e3, true, false}, never);
+  e.damage = r.quantity(n, "damage", dim::none, Range{0.0, 1.0, true, false}, never);
+  e.principalStrain =
+      r.quantity(n, "principal_strain", dim::none, Range{0.0, 1e3, true, false}, never);
+  e.timeStep = r.quantity(n, "time_step", dim::time, Range{0.0, 1.0, true, false}, 0.0);
+  if (!e.any())
+    r.fail(n,
+           "erosion needs at least one of plastic_strain, damage, "
+           "principal_strain, time_step");
+  return e;
+}
+
 // Merges the top-level blocks of `over` onto `base` (a preset), returning a new map.
 YAML::Node overlay(const YAML::Node& base, const YAML::Node& over) {
   YAML::Node out = YAML::Clone(base);
@@ -314,16 +330,17 @@ Material readMaterial(const YamlReader& deck, const YAML::Node& node,
     }
     const YAML::Node preset = loadYamlFile(path);
     if (!preset.IsMap()) throw InputError("a material preset must be a map of keys", {path, 1, 1});
+    // reset() rebinds spec; assignment would write into the deck's node, which spec shares.
     if (node.IsScalar()) {
       r = YamlReader(path);
-      spec = preset;
+      spec.reset(preset);
     } else {
-      spec = overlay(preset, node);  // positions of inline blocks stay those of the deck
+      spec.reset(overlay(preset, node));  // positions of inline blocks stay those of the deck
     }
   }
   r.allowKeys(spec,
               {"name", "preset", "description", "density", "elastic", "eos", "strength", "failure",
-               "joints", "citations"},
+               "joints", "erosion", "citations"},
               "material");
   Material m;
   m.name = spec["name"] ? r.text(spec["name"], "name") : presetName;
@@ -347,6 +364,7 @@ Material readMaterial(const YamlReader& deck, const YAML::Node& node,
                      std::to_string(m.historySlotsNeeded()) + " history slots; a point holds " +
                      std::to_string(kHistoryCapacity));
   if (spec["joints"]) m.joints = readJoints(r, spec["joints"]);
+  if (spec["erosion"]) m.erosion = readErosion(r, spec["erosion"]);
   if (spec["citations"])
     for (const auto& c : r.list(spec["citations"], "citations"))
       m.citations.push_back(r.text(c, "citation"));

@@ -19,15 +19,27 @@ void JohnsonCookStrength::update(const PointKinematics& k, PointState& s,
   if (q <= y0) return;
   // Radial return with hardening: solve q - 3 G dl - sigma_y(eps_p + dl) = 0 for dl by
   // bisection-safeguarded Newton on [0, (q - y0) / 3G] (the residual changes sign there).
+  // The rate and thermal factors hold through the return; eps^n and its slope n eps^(n-1) come
+  // from one power.
+  const double factor = rateFactor(rate) * thermalFactor(s.temperature);
+  auto yield = [&](double eps, double& slope) {
+    if (tableSize > 0 || !(eps > 1e-12)) {
+      slope = hardeningSlope(eps) * factor;
+      return hardening(eps) * factor;
+    }
+    const double p = std::pow(eps, n - 1);
+    slope = B * n * p * factor;
+    return (A + B * (p * eps)) * factor;
+  };
   double lo = 0, hi = (q - y0) / (3 * G), dl = hi;
   for (int it = 0; it < 60; ++it) {
     const double eps = s.eps_p + dl;
-    const double g = q - 3 * G * dl - flowStress(eps, rate, s.temperature);
+    double slope;
+    const double g = q - 3 * G * dl - yield(eps, slope);
     if (g > 0)
       lo = dl;
     else
       hi = dl;
-    const double slope = hardeningSlope(eps) * rateFactor(rate) * thermalFactor(s.temperature);
     double next = dl + g / (3 * G + slope);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (std::abs(next - dl) <= 1e-14 * std::max(1e-3, s.eps_p)) {

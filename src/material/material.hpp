@@ -12,6 +12,7 @@
 #include "material/cohesive.hpp"
 #include "material/crack_softening.hpp"
 #include "material/eos.hpp"
+#include "material/erosion.hpp"
 #include "material/point.hpp"
 #include "material/strength.hpp"
 
@@ -59,6 +60,8 @@ class Material : public MaterialModel {
   std::vector<std::string> citations;
   // Cohesive joints between the elements of an FDEM body of this material (`joints:`).
   std::optional<JointProperties> joints;
+  // When an FEM element of this material is deleted (`erosion:`).
+  ErosionCriteria erosion;
 
   const MaterialModel& model() const { return *this; }
 };

@@ -50,10 +50,8 @@ template <int Dim>
 void writeHistories(const fs::path& out, const RunState<Dim>& rs) {
   const char* unit = Dim == 3 ? "J" : Dim == 2 ? "J_per_m" : "J_per_m2";
   const std::string u = std::string("_") + unit;
-  const std::string header = rs.energyColumns == 4
-                                 ? "time_s,kinetic" + u + ",internal" + u + ",total" + u
-                                 : "time_s,kinetic" + u + ",internal" + u + ",joint_elastic" + u +
-                                       ",joint_fracture" + u + ",contact" + u + ",total" + u;
+  std::string header = "time_s";
+  for (const auto& name : rs.energyNames) header += "," + name + u;
   writeCsv((out / "energy.csv").string(), header, rs.energy, rs.energyColumns);
   if (!rs.historyNames.empty()) {
     std::string header = "time_s";
@@ -80,12 +78,13 @@ void recordEnergy(const Simulation<Dim>& sim, RunState<Dim>& rs) {
       row.push_back(value);
     }
   if (!rs.historyNames.empty()) rs.history.insert(rs.history.end(), row.begin(), row.end());
-  if (e.jointsAndContact) {
-    rs.energyColumns = 7;
-    rs.energy.insert(rs.energy.end(), {sim.time(), e.kinetic, e.internal, e.joint, e.fracture,
-                                       e.contact, e.total()});
-  } else {
-    rs.energy.insert(rs.energy.end(), {sim.time(), e.kinetic, e.internal, e.total()});
+  const auto columns = e.columns();
+  rs.energyColumns = 1 + static_cast<int>(columns.size());
+  rs.energyNames.clear();
+  rs.energy.push_back(sim.time());
+  for (const auto& [name, value] : columns) {
+    rs.energyNames.push_back(name);
+    rs.energy.push_back(value);
   }
 }
 

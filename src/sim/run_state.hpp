@@ -3,6 +3,7 @@
 // written, the output schedule and the reference values of the conservation errors. Saved in
 // and restored from the checkpoint with the solvers.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -30,10 +31,11 @@ struct OutputSchedule {
 template <int Dim>
 struct RunState {
   std::vector<Gauge<Dim>> gauges;
-  // Rows of (time, kinetic, internal, total), or with joints and contact (time, kinetic,
-  // internal, joint, fracture, contact, total).
+  // Rows of (time, then the terms of EnergyTerms::columns(): kinetic, internal, those of joints
+  // and contact, hourglass, total), with the terms' names.
   std::vector<double> energy;
   int energyColumns = 4;
+  std::vector<std::string> energyNames{"kinetic", "internal", "total"};
   // Rows of (time, the solvers' history() values), with their names.
   std::vector<std::string> historyNames;
   std::vector<double> history;
@@ -50,6 +52,9 @@ struct RunState {
     out.putScalar("run/momentum_scale", momentumScale);
     out.put("run/energy", energy);
     out.putScalar<std::int32_t>("run/energy_columns", energyColumns);
+    std::string names;
+    for (const auto& n : energyNames) names += (names.empty() ? "" : ",") + n;
+    out.putText("run/energy_names", names);
     if (!historyNames.empty()) out.put("run/history", history);
     out.put("run/frame_times", frameTimes);
     for (const auto& g : gauges) {
@@ -69,8 +74,21 @@ struct RunState {
     in.get("run/energy", energy);
     energyColumns =
         in.has("run/energy_columns") ? in.getScalar<std::int32_t>("run/energy_columns") : 4;
-    if (energyColumns != 4 && energyColumns != 7)
-      in.refuse("run/energy_columns is " + std::to_string(energyColumns) + ", not 4 or 7");
+    if (in.has("run/energy_names")) {
+      energyNames.clear();
+      std::string names = in.getText("run/energy_names");
+      for (std::size_t at = 0; at <= names.size();) {
+        const std::size_t comma = std::min(names.find(',', at), names.size());
+        energyNames.push_back(names.substr(at, comma - at));
+        at = comma + 1;
+      }
+    } else if (energyColumns == 7) {
+      energyNames = {"kinetic", "internal", "joint_elastic", "joint_fracture", "contact", "total"};
+    }
+    if (energyColumns < 4 || energyColumns != 1 + static_cast<int>(energyNames.size()))
+      in.refuse("run/energy_columns is " + std::to_string(energyColumns) +
+                ", which does not match the " + std::to_string(energyNames.size()) +
+                " energy terms it names");
     checkRows(in, "run/energy", energy, energyColumns);
     if (in.has("run/history")) in.get("run/history", history);
     in.get("run/frame_times", frameTimes);

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "fdem/build.hpp"
+#include "fem/build.hpp"
 #include "sim/setup.hpp"
 #include "sph/body.hpp"
 
@@ -28,6 +29,17 @@ std::unique_ptr<BodySolver<Dim>> buildFdem(const Config& cfg, const std::vector<
   }
 }
 
+template <int Dim>
+std::unique_ptr<BodySolver<Dim>> buildFem(const Config& cfg, const std::vector<int>& bodies,
+                                          std::int64_t firstId) {
+  if constexpr (Dim == 3) {
+    return fem::buildSolver(cfg, bodies, firstId);
+  } else {
+    throw InputError("solver fem runs in 3D (hex8 elements): the deck needs dimension: 3",
+                     cfg.bodies[bodies.front()].where);
+  }
+}
+
 std::map<std::string, SolverEntry>& registry() {
   static std::map<std::string, SolverEntry> entries = [] {
     std::map<std::string, SolverEntry> m;
@@ -43,6 +55,12 @@ std::map<std::string, SolverEntry>& registry() {
                  buildFdem<1>,
                  buildFdem<2>,
                  buildFdem<3>};
+    m["fem"] = {"fem",
+                "explicit Lagrangian finite elements: hex8, one-point, hourglass control (3D)",
+                fem::Solver::fieldNames(),
+                buildFem<1>,
+                buildFem<2>,
+                buildFem<3>};
     return m;
   }();
   return entries;

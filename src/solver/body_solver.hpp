@@ -23,17 +23,36 @@ namespace shatter {
 // elastically, the energy they dissipated in fracture, and the work done on its contacts (held
 // in the penalty springs plus dissipated by friction); `jointsAndContact` says so, and the
 // energy history then has those columns.
+// A solver with hourglass control (FEM) reports the work done by its hourglass forces
+// (`hasHourglass`), one with erosion the internal energy of the elements it deleted
+// (`hasErosion`), and the energy history then has those columns too.
 struct EnergyTerms {
   double kinetic = 0, internal = 0;
   double joint = 0, fracture = 0, contact = 0;
-  bool jointsAndContact = false;
+  double hourglass = 0, eroded = 0;
+  bool jointsAndContact = false, hasHourglass = false, hasErosion = false;
   Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
   double momentumScale = 0;  // sum of m |v|, the scale of a relative momentum error
-  double total() const { return kinetic + internal + joint + fracture + contact; }
+  double total() const {
+    return kinetic + internal + joint + fracture + contact + hourglass + eroded;
+  }
+  // The terms present, named as energy.csv's columns (without the unit), total last.
+  std::vector<std::pair<std::string, double>> columns() const {
+    std::vector<std::pair<std::string, double>> c{{"kinetic", kinetic}, {"internal", internal}};
+    if (jointsAndContact)
+      c.insert(c.end(),
+               {{"joint_elastic", joint}, {"joint_fracture", fracture}, {"contact", contact}});
+    if (hasHourglass) c.emplace_back("hourglass", hourglass);
+    if (hasErosion) c.emplace_back("eroded", eroded);
+    c.emplace_back("total", total());
+    return c;
+  }
   EnergyTerms& operator+=(const EnergyTerms& o) {
     kinetic += o.kinetic, internal += o.internal, momentum += o.momentum;
-    joint += o.joint, fracture += o.fracture, contact += o.contact;
+    joint += o.joint, fracture += o.fracture, contact += o.contact, hourglass += o.hourglass;
+    eroded += o.eroded;
     jointsAndContact = jointsAndContact || o.jointsAndContact;
+    hasHourglass = hasHourglass || o.hasHourglass, hasErosion = hasErosion || o.hasErosion;
     momentumScale += o.momentumScale;
     return *this;
   }

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: Apache-2.0
+// Whole-problem benchmark of the FEM solver: a copper block (hex8, Johnson-Cook strength and
+// fracture, viscous hourglass control) driven at 190 m/s onto a fixed plane, so that the
+// elements near the plane flow plastically, for 100 steps after 20 of warm-up, on 1 and 2
+// threads. Prints element-steps/s (per thread), seconds per step by phase and bytes per element;
+// the last lines are one JSON object per thread count.
+//   build/bench_fem_hex [elements, default 100000]
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "fem/build.hpp"
+#include "io/config.hpp"
+
+using namespace shatter;
+
+namespace {
+
+Config blockDeck(int n) {
+  // n x n x 2n elements of 0.5 mm.
+  const std::string w = std::to_string(0.5 * n) + " mm", l = std::to_string(1.0 * n) + " mm";
+  const std::string text =
+      "problem: bench-fem\ndimension: 3\nend_time: 1 ms\n"
+      "bodies:\n"
+      "  block: {solver: fem, material: copper-ofhc-johnson-cook, resolution: 0.5 mm,"
+      " box: {min: [0, 0, 0], max: [" +
+      w + ", " + w + ", " + l +
+      "]}, velocity: [0, 0, -190 m/s]}\n"
+      "boundaries:\n  - {type: fixed, plane: z = 0}\n";
+  const std::string path = "/tmp/shatter_bench_fem.yaml";
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  return readDeck(path);
+}
+
+struct Result {
+  std::size_t elements;
+  int threads;
+  double rate, dt, bytesPerElement;
+  PhaseSeconds phases;
+};
+
+Result run(const Config& cfg, int threads, int steps) {
+  omp_set_num_threads(threads);
+  auto solver = fem::buildSolver(cfg, {0}, 0);
+  solver->initialise();
+  double t = 0;
+  auto step = [&] {
+    const double dt = solver->stableStep();
+    solver->drift(dt);
+    solver->evaluate(t + dt, dt);
+    solver->kick(t + dt, dt);
+    t += dt;
+    return dt;
+  };
+  for (int s = 0; s < 20; ++s) step();
+  const auto before = solver->phaseSeconds();
+  const auto t0 = std::chrono::steady_clock::now();
+  double dt = 0;
+  for (int s = 0; s < steps; ++s) dt = step();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto after = solver->phaseSeconds();
+  Result r;
+  r.elements = solver->elementCount();
+  r.threads = threads;
+  r.rate = static_cast<double>(r.elements) * steps / wall;
+  r.dt = dt;
+  r.bytesPerElement = static_cast<double>(solver->memoryBytes()) / static_cast<double>(r.elements);
+  for (std::size_t k = 0; k < after.size(); ++k)
+    r.phases.push_back({after[k].first, (after[k].second - before[k].second) / steps});
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double elements = argc > 1 ? std::atof(argv[1]) : 100000;
+  const int n = std::max(2, static_cast<int>(std::lround(std::cbrt(elements / 2))));
+  const Config cfg = blockDeck(n);
+  std::vector<Result> results;
+  for (int threads : {1, 2}) {
+    const Result r = run(cfg, threads, 100);
+    results.push_back(r);
+    std::printf("%zu hex8 elements, %d thread(s): %.3g element-steps/s (%.3g per thread)\n",
+                r.elements, r.threads, r.rate, r.rate / r.threads);
+    std::printf("  dt %.3g s; s/step:", r.dt);
+    for (const auto& [name, s] : r.phases) std::printf("  %s %.5f", name.c_str(), s);
+    std::printf(";  %.0f bytes/element\n", r.bytesPerElement);
+  }
+  std::printf("speed-up 2 threads / 1 thread: %.2f\n", results[1].rate / results[0].rate);
+  for (const auto& r : results)
+    std::printf(
+        "{\"elements\": %zu, \"threads\": %d, \"element_steps_per_s\": %.6g, "
+        "\"element_steps_per_s_per_thread\": %.6g, \"dt_s\": %.4g, \"bytes_per_element\": %.0f}\n",
+        r.elements, r.threads, r.rate, r.rate / r.threads, r.dt, r.bytesPerElement);
+  return 0;
+}

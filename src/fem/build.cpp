@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "fem/build.hpp"
+
+namespace shatter::fem {
+
+HexMesh meshBody(const Config& cfg, const BodyConfig& b) {
+  const std::string what = "body '" + b.name + "'";
+  const Material& mat = cfg.materials[b.material];
+  if (mat.isExplosive()) throw InputError(what + ": an explosive cannot be an FEM body", b.where);
+  if (mat.shearModulus() <= 0)
+    throw InputError(what + ": an FEM body needs a solid with a shear modulus", b.where);
+  HexMesh mesh;
+  if (const auto* box = std::get_if<BoxSpec>(&b.shape)) {
+    mesh = boxMesh(box->lo, box->hi, b.resolution);
+  } else if (const auto* cyl = std::get_if<CylinderSpec>(&b.shape)) {
+    mesh = cylinderMesh(cyl->base, cyl->axis, cyl->radius, cyl->length, b.resolution);
+  } else {
+    throw InputError(what +
+                         ": an FEM body is a box or a cylinder (hex8 meshes); a sphere needs "
+                         "the tet4 element, which does not exist yet",
+                     b.where);
+  }
+  // Clip to the material side of each plane: the side holding most of the elements.
+  for (const auto& bc : cfg.boundaries) {
+    std::size_t above = 0;
+    for (const auto& h : mesh.hexes) {
+      double c = 0;
+      for (const int a : h) c += mesh.nodes[a][bc.axis];
+      above += c / 8 > bc.position;
+    }
+    const int side = 2 * above >= mesh.hexes.size() ? 1 : -1;
+    clipMesh(mesh, bc.axis, bc.position, side, b.resolution, what, bc.where);
+  }
+  checkHexMesh(mesh, what, b.where);
+  return mesh;
+}
+
+std::unique_ptr<Solver> buildSolver(const Config& cfg, const std::vector<int>& bodies,
+                                    std::int64_t firstId) {
+  const BodyConfig& first = cfg.bodies[bodies.front()];
+  if (cfg.dimension != 3)
+    throw InputError("solver fem runs in 3D (hex8 elements): the deck needs dimension: 3",
+                     first.where);
+  // Bodies of one FEM solver do not yet meet through contact: two would pass through each other.
+  if (bodies.size() > 1)
+    throw InputError("body '" + cfg.bodies[bodies[1]].name +
+                         "': FEM contact between bodies does not exist yet, so a run holds one "
+                         "FEM body",
+                     cfg.bodies[bodies[1]].where);
+  std::vector<std::string> names;
+  for (const auto& b : cfg.bodies) names.push_back(b.name);
+  auto solver = std::make_unique<Solver>(cfg.fem, cfg.materials, names);
+  for (const int bi : bodies) {
+    const BodyConfig& b = cfg.bodies[bi];
+    const HexMesh mesh = meshBody(cfg, b);
+    solver->addBody(mesh, bi, b.material, b.velocity, b.internalEnergy, b.resolution);
+  }
+  for (const auto& bc : cfg.boundaries) solver->addPlane(bc.axis, bc.position, bc.noSlip);
+  solver->finalise(firstId);
+  return solver;
+}
+
+}  // namespace shatter::fem

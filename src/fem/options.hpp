@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: Apache-2.0
+// Deck options of the explicit Lagrangian FEM solver (the deck's `fem:` block).
+#pragma once
+
+namespace shatter::fem {
+
+enum class Hourglass { Viscous, Stiffness };
+
+struct Options {
+  // Flanagan-Belytschko (1981) hourglass control of one-point hex8 elements: a force against the
+  // hourglass velocity (viscous) or its time integral (stiffness); fem/solver.hpp gives the
+  // scaling. The coefficient is the fraction of the element's natural scale; FB suggest 0.05 to
+  // 0.15.
+  Hourglass hourglass = Hourglass::Viscous;
+  double hourglassCoefficient = 0.1;
+  // Artificial bulk viscosity in compression (von Neumann-Richtmyer quadratic plus a linear
+  // term): q = rho l (c_q l tr(D)^2 - c_l c tr(D)) when tr(D) < 0, l = V^(1/3).
+  double quadraticViscosity = 1.5, linearViscosity = 0.06;
+  double cfl = 0.9;  // fraction of the element's stable step l_e / (Q + sqrt(Q^2 + c^2))
+};
+
+}  // namespace shatter::fem

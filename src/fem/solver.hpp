@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: Apache-2.0
+// Explicit Lagrangian finite elements in 3D: eight-node hexahedra with one-point integration and
+// Flanagan-Belytschko hourglass control (Flanagan & Belytschko 1981, "A uniform strain
+// hexahedron and quadrilateral with orthogonal hourglass control", IJNME 17:679-706).
+//
+// - Kinematics (FB section 3): the mean gradient of each shape function over the element,
+//   B_a = (1/V) integral grad N_a dV = (1/V) dV/dx_a, exact for any trilinear hexahedron; V is a
+//   cubic form of the nodes, V = sum_abc C_abc x_a . (x_b x x_c), with C_abc the integral of
+//   dN_a/dxi dN_b/deta dN_c/dzeta over the parent cube, so dV/dx_a is a sum of cross products of
+//   node positions. The mean velocity gradient L = (1/V) sum_a v_a (x) dV/dx_a is exact for a
+//   linear velocity field, and the nodal forces f_a = -sigma dV/dx_a of a uniform stress cancel at
+//   every interior node: the patch test holds on any mesh.
+// - Stress update: L at the mid-step configuration goes to the shared Material::update (every
+//   strength, damage and EOS model of the library), with h = V^(1/3). The specific internal
+//   energy is integrated by the trapezoidal rule of sigma : D / rho.
+// - Artificial bulk viscosity in compression: q = rho l (c_q l tr(D)^2 - c_l c tr(D)), l = V^(1/3),
+//   added to the pressure of the forces; its work q |tr D| / rho heats the element.
+// - Hourglass control (FB section 4): the hourglass shape vectors
+//   gamma_alpha,a = Gamma_alpha,a - (1/V) (dV/dx_a) . sum_b Gamma_alpha,b x_b, orthogonal to every
+//   linear field, measure the modes q_alpha = sum_a v_a gamma_alpha,a that one-point integration
+//   does not see, and the forces f_a = -sum_alpha Q_alpha gamma_alpha,a resist them, with
+//     viscous:   Q_alpha = kappa rho c V^(2/3) / 4 q_alpha
+//     stiffness: dQ_alpha/dt = kappa E (sum_a |dV/dx_a|^2) / (288 V) q_alpha,
+//   Q of the stiffness form kept in global axes (no rotation: large rigid rotations of a
+//   stiffness-controlled element are approximate). With kappa = 1 the stiffness form gives a cube
+//   of side h the stiffness E h / 48 per unit q of a mode that is an element-level bending
+//   (u_x = phi xi eta: energy (2/3) E h phi^2 under uniaxial stress, q = 8 phi), so kappa is the
+//   fraction of that bending stiffness it restores. Their work is the hourglass energy: the
+//   viscous form's dissipation, the stiffness form's stored energy.
+// - Time step: l_e / (Q + sqrt(Q^2 + c^2)) per element, l_e = V / (largest face area),
+//   Q = c_l c + c_q l_e |tr D| in compression (the bulk viscosity's share), times cfl.
+// - Erosion: an element whose material's criteria (material/erosion.hpp: plastic strain, damage,
+//   principal strain lambda_max(F) - 1 with F = (1/V_0) sum_a x_a (x) dV_0/dX_a, or its stable
+//   step) are met is deleted: its forces and step leave the solution, its mass and momentum stay
+//   on its nodes, its internal energy is booked as eroded energy.
+// - Lumped masses rho_0 V_0 / 8 per node; central differences through the run's drift /
+//   evaluate / kick. Boundary planes hold the normal velocity (symmetry, roller) or every
+//   component (fixed) of the nodes on them.
+// - Parallel: the element loop writes only its own entries, nodes gather their elements' forces
+//   in a fixed order, so results do not depend on the thread count.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fem/hex_mesh.hpp"
+#include "fem/options.hpp"
+#include "material/material.hpp"
+#include "solver/body_solver.hpp"
+
+namespace shatter::fem {
+
+class Solver final : public BodySolver<3> {
+ public:
+  Solver(const Options& options, std::vector<Material> materials,
+         std::vector<std::string> bodyNames);
+
+  // Adds body `body` meshed by `mesh`, of element size `size` (m), moving at `velocity` with
+  // specific internal energy `e0`.
+  void addBody(const HexMesh& mesh, int body, int material, const Vec3& velocity, double e0,
+               double size);
+  // Holds the normal velocity (or, `fixed`, every component) of the nodes within 1e-6 of the
+  // element size of the plane x_axis = position.
+  void addPlane(int axis, double position, bool fixed);
+  // Numbers the nodes from `firstId` and lays out the gather lists; call after the bodies.
+  void finalise(std::int64_t firstId);
+
+  std::string name() const override { return "fem"; }
+  void initialise() override;
+  double stableStep() const override;
+  void drift(double dt) override;
+  void evaluate(double time, double dt) override;
+  void kick(double time, double dt) override;
+
+  std::vector<FieldView> fields() const override;
+  CellView cells() const override;
+  PointView<3> points() const override;
+  MotionView<3> motion() override;
+  void save(ArchiveWriter& out) const override;
+  void restore(const ArchiveReader& in, double time, double dt, long steps) override;
+  EnergyTerms energy() const override;
+  std::vector<std::pair<std::string, double>> history() const override;
+  PhaseSeconds phaseSeconds() const override;
+  std::size_t memoryBytes() const override;
+
+  static std::vector<std::string> fieldNames();
+
+  // Inspection (tests, benchmarks).
+  std::size_t nodeCount() const { return x_.size(); }
+  std::size_t elementCount() const { return hex_.size(); }
+  const std::vector<Vec3>& positions() const { return x_; }
+  std::vector<Vec3>& velocities() { return v_; }
+  const std::vector<Vec3>& accelerations() const { return a_; }
+  const PointState& state(std::size_t e) const { return state_[e]; }
+  PointState& state(std::size_t e) { return state_[e]; }
+  double volume(std::size_t e) const;  // current volume, m^3
+  double hourglassEnergy() const;      // work done against the hourglass forces, J
+
+ private:
+  // v += dt/2 a with the held components zeroed; then x += dt v when `move` (the drift).
+  void halfKick(double dt, bool move);
+  void elementForces(double time, double dt);
+  void gatherForces();
+  void checkState(double time) const;
+
+  Options options_;
+  std::vector<Material> materials_;
+  std::vector<std::string> bodyNames_;
+  std::vector<double> youngs_;  // Young's modulus of each material, Pa (hourglass stiffness)
+  bool erosion_ = false;        // a material has erosion criteria (the energy history's column)
+
+  // Nodes.
+  std::vector<Vec3> x_, v_, a_;
+  std::vector<Vec3> x0_;  // initial positions (the principal-strain erosion criterion)
+  std::vector<double> m_, nodeSize_;
+  std::vector<std::int32_t> nodeBody_;
+  std::vector<std::uint8_t> constraint_;  // bit d: velocity component d held at zero
+  std::vector<std::int64_t> id_;
+  std::vector<double> nodeRho_, nodeDamage_;  // published for gauges
+
+  // Elements.
+  std::vector<std::array<int, 8>> hex_;
+  std::vector<std::int32_t> material_, body_;
+  std::vector<double> volume0_, mass_, rho_, dtElement_, hourglassWork_, damage_;
+  std::vector<PointState> state_;
+  std::vector<std::array<Vec3, 8>> force_;
+  std::vector<std::array<Vec3, 4>> hourglassQ_;  // the stiffness form's integrated Q_alpha
+  std::vector<std::uint8_t> bad_;                // 1 inverted, 2 non-finite stress or energy
+  std::vector<std::uint8_t> eroded_;             // 1: deleted by its material's criteria
+  std::vector<double> erodedEnergy_;             // its internal energy when it went, J
+
+  // Gather lists: node n's element corners entries_[offsets_[n] .. offsets_[n+1]) as 8 e + k.
+  std::vector<std::int32_t> offsets_, entries_;
+
+  mutable std::vector<double> fieldCache_;
+  mutable std::vector<std::int32_t> intCache_;
+  struct Times {
+    double elements = 0, integration = 0;
+  };
+  mutable Times times_;
+};
+
+}  // namespace shatter::fem

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "io/fem_deck.hpp"
+
+namespace shatter {
+
+void readFemOptions(const YamlReader& r, const YAML::Node& n, fem::Options& o) {
+  r.allowKeys(n,
+              {"hourglass", "hourglass_coefficient", "bulk_viscosity_quadratic",
+               "bulk_viscosity_linear", "cfl"},
+              "fem");
+  if (const YAML::Node h = n["hourglass"]) {
+    const std::string type = r.text(h, "hourglass");
+    if (type == "viscous")
+      o.hourglass = fem::Hourglass::Viscous;
+    else if (type == "stiffness")
+      o.hourglass = fem::Hourglass::Stiffness;
+    else
+      r.fail(h, "unknown hourglass control '" + type + "' (known: viscous, stiffness)");
+  }
+  // Above a quarter the stiffness form's hourglass frequency approaches the element's own, which
+  // the time step does not allow for.
+  o.hourglassCoefficient =
+      r.quantity(n, "hourglass_coefficient", dim::none, Range{0.0, 0.25}, o.hourglassCoefficient);
+  o.quadraticViscosity =
+      r.quantity(n, "bulk_viscosity_quadratic", dim::none, Range{0.0, 10.0}, o.quadraticViscosity);
+  o.linearViscosity =
+      r.quantity(n, "bulk_viscosity_linear", dim::none, Range{0.0, 10.0}, o.linearViscosity);
+  o.cfl = r.quantity(n, "cfl", dim::none, Range{0.0, 1.0, true, false}, o.cfl);
+}
+
+}  // namespace shatter

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# FEM (the hex8 copper Taylor bar at 0.5 mm, 40 us): a run on 1 thread and on 2 threads give
+# bitwise equal gauges, energies and final states, and a run killed with SIGKILL and resumed from
+# its last checkpoint ends bitwise equal to the uninterrupted one.
+set -u
+shatter=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+deck="$tmp/fem.yaml"
+sed -e 's/^end_time: 80 us/end_time: 40 us/' \
+    -e 's/^output: .*/output: {every: 10 us}\ncheckpoint: {every_steps: 200}/' \
+    -e 's/^problem: .*/problem: fem-resume/' \
+  "$root/examples/taylor-bar-copper-fem-3d-quarter.yaml" > "$deck"
+
+"$shatter" run "$deck" --out "$tmp/one" --threads 1 --no-plots 2> "$tmp/one.log" || { cat "$tmp/one.log"; exit 1; }
+"$shatter" run "$deck" --out "$tmp/two" --threads 2 --no-plots 2> "$tmp/two.log" || { cat "$tmp/two.log"; exit 1; }
+for f in final_state.h5 gauges/tail.csv energy.csv history.csv; do
+  cmp "$tmp/one/$f" "$tmp/two/$f" || { echo "FAIL: $f differs between 1 and 2 threads"; exit 1; }
+done
+grep -q '"hourglass_energy_J"' "$tmp/two/summary.json" || { echo "FAIL: no hourglass energy in summary.json"; exit 1; }
+head -1 "$tmp/two/energy.csv" | grep -q hourglass_J || { echo "FAIL: energy.csv has no hourglass column"; exit 1; }
+echo "ok: 1 and 2 threads are bitwise equal"
+
+"$shatter" run "$deck" --out "$tmp/killed" --threads 1 --no-plots 2> "$tmp/killed.log" &
+pid=$!
+for _ in $(seq 1 600); do
+  [ -f "$tmp/killed/checkpoint/state.h5" ] && { sleep 0.3; break; }
+  sleep 0.02
+done
+kill -KILL $pid 2>/dev/null
+wait $pid 2>/dev/null
+if [ -f "$tmp/killed/final_state.h5" ]; then
+  echo "FAIL: the run finished before it could be killed; lengthen the deck"; exit 1
+fi
+[ -f "$tmp/killed/checkpoint/state.h5" ] || { echo "FAIL: no checkpoint was written"; cat "$tmp/killed.log"; exit 1; }
+"$shatter" run "$deck" --resume "$tmp/killed" --threads 2 --no-plots 2> "$tmp/resume.log" || { cat "$tmp/resume.log"; exit 1; }
+grep "resumed at" "$tmp/resume.log"
+for f in final_state.h5 gauges/tail.csv energy.csv; do
+  cmp "$tmp/two/$f" "$tmp/killed/$f" || { echo "FAIL: resumed $f differs"; exit 1; }
+done
+echo "ok: the resumed FEM run is bitwise equal to the uninterrupted one"

@@ -1,0 +1,10 @@
+# expect: 7:13 tet4
+problem: bad-fem-sphere
+dimension: 3
+end_time: 1 us
+bodies:
+  ball:
+    solver: fem
+    material: copper-ofhc-johnson-cook
+    resolution: 1 mm
+    sphere: {center: [0, 0, 0], radius: 5 mm}

@@ -1,0 +1,15 @@
+# expect: 12:13 one FEM body
+problem: bad-fem-two-bodies
+dimension: 3
+end_time: 1 us
+bodies:
+  a:
+    solver: fem
+    material: copper-ofhc-johnson-cook
+    resolution: 1 mm
+    box: {min: [0, 0, 0], max: [5 mm, 5 mm, 5 mm]}
+  b:
+    solver: fem
+    material: copper-ofhc-johnson-cook
+    resolution: 1 mm
+    box: {min: [0, 0, 6 mm], max: [5 mm, 5 mm, 11 mm]}

@@ -1,0 +1,411 @@
+// SPDX-License-Identifier: Apache-2.0
+// Verification of the FEM solver (src/fem): the patch test on a distorted hex8 mesh, the
+// longitudinal wave speed in uniaxial strain, conservation in free vibration, the hourglass
+// energy of a vibrating cantilever, and a copper Taylor bar run from a deck.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "fem/build.hpp"
+#include "fem/hex8.hpp"
+#include "fem/hex_mesh.hpp"
+#include "fem/solver.hpp"
+#include "sim/setup.hpp"
+#include "sph/solver.hpp"
+#include "support/deck.hpp"
+
+namespace shatter::fem {
+namespace {
+
+Material elastic(double rho, double E, double nu) {
+  Material m;
+  m.name = "elastic";
+  m.rho0 = rho;
+  m.eos = LinearEos{rho, E / (3 * (1 - 2 * nu))};
+  m.strength = ElasticStrength{E / (2 * (1 + nu))};
+  return m;
+}
+
+void step(Solver& s, double& t, double dt) {
+  s.drift(dt);
+  s.evaluate(t + dt, dt);
+  s.kick(t + dt, dt);
+  t += dt;
+}
+
+TEST(Fem, VolumeDerivativeTablesMatchTheIntegralOfTheShapeFunctions) {
+  // C_abc = integral of dN_a/dxi dN_b/deta dN_c/dzeta over the parent cube (2-point Gauss is
+  // exact: each factor is linear in the other two coordinates); the coefficient of x_b x x_c in
+  // dV/dx_a is D_abc - D_acb, D_abc = C_abc + C_cab + C_bca.
+  double C[8][8][8] = {};
+  const double g = 1.0 / std::sqrt(3.0);
+  for (int i = 0; i < 8; ++i) {
+    double dN[8][3];
+    for (int a = 0; a < 8; ++a)
+      for (int d = 0; d < 3; ++d) {
+        double v = hex8::kSign[a][d] / 8.0;
+        for (int o = 0; o < 3; ++o)
+          if (o != d) v *= 1 + hex8::kSign[a][o] * hex8::kSign[i][o] * g;
+        dN[a][d] = v;
+      }
+    for (int a = 0; a < 8; ++a)
+      for (int b = 0; b < 8; ++b)
+        for (int c = 0; c < 8; ++c) C[a][b][c] += dN[a][0] * dN[b][1] * dN[c][2];
+  }
+  auto D = [&](int a, int b, int c) { return C[a][b][c] + C[c][a][b] + C[b][c][a]; };
+  for (int a = 0; a < 8; ++a)
+    for (int b = 0; b < 8; ++b)
+      for (int c = b + 1; c < 8; ++c) {
+        double table = 0;
+        for (int k = 0; k < 9; ++k) {
+          const auto& pair = hex8::kPairs[hex8::kTerms[a][k][0]];
+          if (pair[0] == b && pair[1] == c) table += hex8::kTerms[a][k][1] / 12.0;
+        }
+        EXPECT_NEAR(D(a, b, c) - D(a, c, b), table, 1e-15) << a << " " << b << " " << c;
+      }
+  // The volume of a sheared, stretched parallelepiped is its determinant.
+  Mat3 F;
+  F << 2, 0.3, -0.1, 0.2, 1.5, 0.4, 0.0, -0.3, 0.8;
+  Vec3 x[8], B[8];
+  for (int a = 0; a < 8; ++a)
+    x[a] = F * Vec3(hex8::kSign[a][0], hex8::kSign[a][1], hex8::kSign[a][2]) * 0.5;
+  EXPECT_NEAR(hex8::volumeGradients(x, B), F.determinant(), 1e-14);
+}
+
+TEST(Fem, HexMeshesAreValidAndCylindersKeepTheirVolume) {
+  const HexMesh box = boxMesh(Vec3(0, 0, 0), Vec3(3e-3, 2e-3, 1e-3), 0.5e-3);
+  EXPECT_EQ(box.hexes.size(), 6u * 4 * 2);
+  EXPECT_NO_THROW(checkHexMesh(box, "box", {}));
+  // The O-grid's polygon of 8 m edges inscribed in the circle has the area
+  // (8 m / 2) R^2 sin(2 pi / (8 m)) when its rim nodes are evenly spaced; the blend spaces them
+  // unevenly, so the mesh volume is compared with the cylinder's to the size of one rim layer.
+  const double R = 3.8e-3, L = 10e-3, size = 0.5e-3;
+  const HexMesh cyl = cylinderMesh(Vec3(0, 0, 0), Vec3(0, 0, 1), R, L, size);
+  EXPECT_NO_THROW(checkHexMesh(cyl, "cylinder", {}));
+  Solver s(Options{}, {elastic(8960, 124e9, 0.34)}, {"cylinder"});
+  s.addBody(cyl, 0, 0, Vec3::Zero(), 0, size);
+  s.finalise(0);
+  double V = 0;
+  for (std::size_t e = 0; e < s.elementCount(); ++e) V += s.volume(e);
+  const double exact = M_PI * R * R * L;
+  EXPECT_LT(V, exact);
+  EXPECT_GT(V / exact, 0.99) << V / exact;
+  // A quarter: clipped along the planes through the axis, a quarter of the elements remain.
+  HexMesh quarter = cyl;
+  clipMesh(quarter, 0, 0.0, 1, size, "quarter", {});
+  clipMesh(quarter, 1, 0.0, 1, size, "quarter", {});
+  EXPECT_EQ(4 * quarter.hexes.size(), cyl.hexes.size());
+  // A plane off the grid lines cuts elements: refused.
+  HexMesh cut = cyl;
+  EXPECT_THROW(clipMesh(cut, 0, 0.3e-3, 1, size, "cut", {}), InputError);
+  // An inverted element is refused with its id.
+  HexMesh bad = box;
+  std::swap(bad.hexes[5][0], bad.hexes[5][4]);
+  try {
+    checkHexMesh(bad, "bad", {});
+    ADD_FAILURE() << "an inverted element was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("element 5"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Fem, PatchTestUniformStrainIsExactOnADistortedMesh) {
+  // Interior nodes of a 4 x 4 x 4 box moved at random by up to 0.2 element sizes: a linear
+  // velocity field gives every element the same stress, and the interior nodes no net force.
+  const double size = 1e-3;
+  HexMesh mesh = boxMesh(Vec3(0, 0, 0), Vec3(4e-3, 4e-3, 4e-3), size);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-0.2 * size, 0.2 * size);
+  auto inside = [&](const Vec3& x) {
+    return (x.array() > 0.5 * size).all() && (x.array() < 4e-3 - 0.5 * size).all();
+  };
+  for (auto& x : mesh.nodes)
+    if (inside(x)) x += Vec3(u(rng), u(rng), u(rng));
+  checkHexMesh(mesh, "patch", {});
+  for (const auto hourglass : {Hourglass::Viscous, Hourglass::Stiffness}) {
+    Options o;
+    o.hourglass = hourglass;
+    Solver s(o, {elastic(7800, 200e9, 0.3)}, {"patch"});
+    s.addBody(mesh, 0, 0, Vec3::Zero(), 0, size);
+    s.finalise(0);
+    s.initialise();
+    Mat3 L;
+    L << 30, 12, -5, -20, 8, 3, 4, -7, 15;  // 1/s
+    for (std::size_t n = 0; n < s.nodeCount(); ++n) s.velocities()[n] = L * s.positions()[n];
+    const double dt = 1e-7;
+    double t = 0;
+    s.drift(dt);
+    s.evaluate(t + dt, dt);
+    const Mat3 sigma0 = s.state(0).sigma();
+    const double scale = sigma0.cwiseAbs().maxCoeff();
+    ASSERT_GT(scale, 1e3);
+    for (std::size_t e = 0; e < s.elementCount(); ++e)
+      EXPECT_LT((s.state(e).sigma() - sigma0).cwiseAbs().maxCoeff(), 1e-9 * scale) << e;
+    double boundary = 0, interior = 0;
+    for (std::size_t n = 0; n < s.nodeCount(); ++n) {
+      const double a = s.accelerations()[n].norm();
+      double& worst = inside(mesh.nodes[n]) ? interior : boundary;
+      worst = std::max(worst, a);
+    }
+    ASSERT_GT(boundary, 0);
+    EXPECT_LT(interior, 1e-9 * boundary);
+    // A linear field has no hourglass modes: what remains is round-off.
+    EXPECT_LT(std::abs(s.hourglassEnergy()), 1e-12 * s.energy().kinetic);
+  }
+}
+
+// Uniaxial strain: a bar along x between rollers moving at -v0 onto a fixed plane x = 0. The
+// front runs at c_L = sqrt((K + 4G/3) / rho); half-amplitude crossing times at two probes give
+// its speed.
+TEST(Fem, LongitudinalWaveSpeedWithinOnePercent) {
+  const double length = 0.08, width = 1e-3, size = 0.5e-3, v0 = 10;
+  const double E = 200e9, nu = 0.3, rho = 7800;
+  Solver s(Options{}, {elastic(rho, E, nu)}, {"bar"});
+  s.addBody(boxMesh(Vec3(0, 0, 0), Vec3(length, width, width), size), 0, 0, Vec3(-v0, 0, 0), 0,
+            size);
+  s.addPlane(0, 0.0, true);
+  for (int axis = 1; axis < 3; ++axis) s.addPlane(axis, 0.0, false), s.addPlane(axis, width, false);
+  s.finalise(0);
+  s.initialise();
+  const double probes[2] = {0.3 * length, 0.7 * length};
+  std::vector<std::size_t> near[2];
+  for (int k = 0; k < 2; ++k)
+    for (std::size_t n = 0; n < s.nodeCount(); ++n)
+      if (std::abs(s.positions()[n].x() - probes[k]) < 0.1 * size) near[k].push_back(n);
+  double crossing[2] = {0, 0}, previous[2] = {-v0, -v0};
+  double t = 0;
+  while (crossing[1] == 0 && t < 2 * length / 5000.0) {
+    const double tPrev = t;
+    step(s, t, s.stableStep());
+    for (int k = 0; k < 2; ++k) {
+      double v = 0;
+      for (const auto n : near[k]) v += s.velocities()[n].x();
+      v /= static_cast<double>(near[k].size());
+      if (crossing[k] == 0 && v > -0.5 * v0)
+        crossing[k] = tPrev + (t - tPrev) * (-0.5 * v0 - previous[k]) / (v - previous[k]);
+      previous[k] = v;
+    }
+  }
+  const double K = E / (3 * (1 - 2 * nu)), G = E / (2 * (1 + nu));
+  const double exact = std::sqrt((K + 4 * G / 3) / rho);
+  const double c = (probes[1] - probes[0]) / (crossing[1] - crossing[0]);
+  std::printf("hex8 uniaxial strain: wave %.1f m/s, sqrt((K + 4G/3)/rho) = %.1f m/s (%+.2f %%)\n",
+              c, exact, 100 * (c / exact - 1));
+  EXPECT_NEAR(c / exact, 1.0, 0.01);
+}
+
+// A cantilever 40 x 4 x 4 mm (4 elements through the depth) clamped at x = 0, released with the
+// velocity of its first bending mode's shape (approximately (x/L)^2): momentum of the free parts
+// and the total energy (kinetic + internal + hourglass work) are conserved, and the hourglass
+// energy stays a small part of the internal (strain) energy.
+void cantilever(Hourglass hourglass, double& worstHourglassShare, double& energyError) {
+  const double L = 40e-3, h = 4e-3, size = 1e-3, v0 = 1.0;
+  Options o;
+  o.hourglass = hourglass;
+  o.linearViscosity = o.quadraticViscosity = 0;  // an elastic test: no bulk viscosity
+  Solver s(o, {elastic(7800, 200e9, 0.3)}, {"beam"});
+  s.addBody(boxMesh(Vec3(0, 0, 0), Vec3(L, h, h), size), 0, 0, Vec3::Zero(), 0, size);
+  s.addPlane(0, 0.0, true);
+  s.finalise(0);
+  for (std::size_t n = 0; n < s.nodeCount(); ++n) {
+    const double r = s.positions()[n].x() / L;
+    s.velocities()[n] = Vec3(0, v0 * r * r, 0);
+  }
+  s.initialise();
+  const double e0 = s.energy().total();
+  // The first bending period, 2 pi / (1.875^2 sqrt(E I / (rho A L^4))), about 0.37 ms; run half.
+  const double I = h * h * h * h / 12, A = h * h;
+  const double period =
+      2 * M_PI / (1.875 * 1.875 * std::sqrt(200e9 * I / (7800 * A * L * L * L * L)));
+  double t = 0;
+  worstHourglassShare = 0, energyError = 0;
+  while (t < 0.5 * period) {
+    step(s, t, s.stableStep());
+    const EnergyTerms e = s.energy();
+    if (e.internal > 0.05 * e0)
+      worstHourglassShare = std::max(worstHourglassShare, e.hourglass / e.internal);
+    energyError = std::max(energyError, std::abs(e.total() - e0) / e0);
+  }
+}
+
+// Bending puts every one-point element into an hourglass mode (u_x ~ x y within the element),
+// so the hourglass energy is a property of the form and the mesh: the stiffness form stores a
+// fraction kappa of that element-level bending energy, which with 4 elements through the depth is
+// about 1/16 of the whole. The viscous form dissipates the same motion instead; it is meant for
+// impact, and its share is printed, not asserted.
+TEST(Fem, CantileverHourglassEnergyBelowFivePercentOfInternal) {
+  for (const auto hourglass : {Hourglass::Stiffness, Hourglass::Viscous}) {
+    double share = 0, error = 0;
+    cantilever(hourglass, share, error);
+    std::printf(
+        "cantilever (%s hourglass control): hourglass / internal energy <= %.2f %%, "
+        "energy error %.2e\n",
+        hourglass == Hourglass::Viscous ? "viscous" : "stiffness", 100 * share, error);
+    // Central differences conserve a nearby energy: the error is O((omega dt)^2) of the
+    // highest mode's share, well below 1 %.
+    EXPECT_LT(error, 0.01);
+    if (hourglass == Hourglass::Stiffness) {
+      EXPECT_LT(share, 0.05);
+    }
+  }
+}
+
+TEST(Fem, FreeBodyConservesMomentumAndEnergy) {
+  // A free 10 x 6 x 4 mm block with a spinning, shearing and translating initial velocity and no
+  // boundaries: linear momentum is conserved to round-off, energy closes to the integrator's
+  // accuracy.
+  const double size = 1e-3;
+  Options o;
+  o.linearViscosity = o.quadraticViscosity = 0;
+  Solver s(o, {elastic(2700, 70e9, 0.33)}, {"block"});
+  s.addBody(boxMesh(Vec3(0, 0, 0), Vec3(10e-3, 6e-3, 4e-3), size), 0, 0, Vec3::Zero(), 0, size);
+  s.finalise(0);
+  for (std::size_t n = 0; n < s.nodeCount(); ++n) {
+    const Vec3 x = s.positions()[n] - Vec3(5e-3, 3e-3, 2e-3);
+    s.velocities()[n] =
+        Vec3(3, -2, 1) + Vec3(0, 0, 200).cross(x) + Vec3(200 * x.y(), 0, std::sin(400 * x.x()) * 2);
+  }
+  s.initialise();
+  const EnergyTerms e0 = s.energy();
+  double t = 0;
+  double worstMomentum = 0, worstEnergy = 0;
+  for (int k = 0; k < 2000; ++k) {
+    step(s, t, s.stableStep());
+    const EnergyTerms e = s.energy();
+    worstMomentum = std::max(worstMomentum, (e.momentum - e0.momentum).norm() / e0.momentumScale);
+    worstEnergy = std::max(worstEnergy, std::abs(e.total() - e0.total()) / e0.total());
+  }
+  std::printf("free block: momentum error %.2e, energy error %.2e over 2000 steps\n", worstMomentum,
+              worstEnergy);
+  EXPECT_LT(worstMomentum, 1e-12);
+  EXPECT_LT(worstEnergy, 0.01);
+}
+
+// The copper Taylor bar (Johnson-Cook) at 190 m/s on a frictionless wall, 3D quarter models at
+// 0.5 mm: hex8 FEM (examples/taylor-bar-copper-fem-3d-quarter.yaml) and SPH (the same deck with
+// solver: sph and the SPH example's artificial stress 0.3). The final length is set by the plastic
+// wave that runs up the bar, which both methods carry; it agrees within 3 %. The foot is reported:
+// SPH spreads it further (its lateral response, README).
+TEST(Fem, TaylorBarLengthAgreesWithSphWithinThreePercent) {
+  Config cfg =
+      readDeck(std::string(SHATTER_SOURCE_DIR) + "/examples/taylor-bar-copper-fem-3d-quarter.yaml");
+  auto fem = buildSolver(cfg, {0}, 0);
+  fem->initialise();
+  const double e0 = fem->energy().total();
+  double t = 0;
+  while (t < cfg.endTime * (1 - 1e-12)) step(*fem, t, std::min(fem->stableStep(), cfg.endTime - t));
+  double length = 0, foot = 0;
+  for (std::size_t n = 0; n < fem->nodeCount(); ++n) {
+    const Vec3& x = fem->positions()[n];
+    length = std::max(length, x.z());
+    if (x.z() < 1e-9) foot = std::max(foot, 2 * x.head<2>().norm());
+  }
+  const EnergyTerms e = fem->energy();
+  // SPH: the same bar; its length is the top particle centre + half a spacing, its foot twice the
+  // largest radius of an intact particle in the bottom 1.5 spacings + one spacing.
+  cfg.bodies[0].solver = "sph";
+  cfg.sph.artificialStress = 0.3;  // as examples/taylor-bar-copper-3d-quarter.yaml
+  sph::Solver<3> sph = shatter::buildSolver<3>(cfg);
+  sph.initialise();
+  test::advanceTo(sph, cfg.endTime);
+  const double dx = cfg.bodies[0].resolution;
+  double top = 0, radius = 0;
+  const auto& p = sph.particles();
+  for (std::size_t i = 0; i < p.nReal; ++i) {
+    top = std::max(top, p.x[i].z());
+    if (p.x[i].z() < 1.5 * dx && p.state[i].damage < 0.99)
+      radius = std::max(radius, p.x[i].head<2>().norm());
+  }
+  const double sphLength = top + 0.5 * dx, sphFoot = 2 * radius + dx;
+  std::printf(
+      "Taylor bar, 3D quarter at 0.5 mm, frictionless wall: FEM hex8 L = %.3f mm, foot "
+      "%.3f mm (hourglass energy %.2f %% of the initial, energy error %.1e); SPH L = %.3f "
+      "mm (%+.2f %%), foot %.3f mm (%+.1f %%)\n",
+      1e3 * length, 1e3 * foot, 100 * e.hourglass / e0, std::abs(e.total() - e0) / e0,
+      1e3 * sphLength, 100 * (sphLength / length - 1), 1e3 * sphFoot, 100 * (sphFoot / foot - 1));
+  EXPECT_NEAR(sphLength / length, 1.0, 0.03);
+  EXPECT_LT(length, 0.75 * 25.4e-3);  // it shortened by plastic flow
+  EXPECT_GT(foot, 1.5 * 7.6e-3);      // and mushroomed
+  EXPECT_LT(e.hourglass, 0.05 * e0);
+  EXPECT_LT(std::abs(e.total() - e0), 1e-3 * e0);
+}
+
+// The FEM Taylor bar with its material eroded at a plastic strain of 1 (the foot reaches about 2):
+// elements go, the nodal masses stay what they were, and kinetic + internal + hourglass + eroded
+// energy closes within 1 % (the eroded energy is what the deleted elements held).
+TEST(Fem, ErosionKeepsMassAndClosesTheEnergyBalance) {
+  Config cfg =
+      readDeck(std::string(SHATTER_SOURCE_DIR) + "/examples/taylor-bar-copper-fem-3d-quarter.yaml");
+  cfg.materials[0].erosion.plasticStrain = 1.0;
+  auto fem = buildSolver(cfg, {0}, 0);
+  fem->initialise();
+  const EnergyTerms e0 = fem->energy();
+  ASSERT_TRUE(e0.hasErosion);
+  double mass0 = 0;
+  for (std::size_t n = 0; n < fem->points().count; ++n) mass0 += fem->points().m(n);
+  double t = 0;
+  while (t < cfg.endTime * (1 - 1e-12)) step(*fem, t, std::min(fem->stableStep(), cfg.endTime - t));
+  const auto h = fem->history();
+  double eroded = 0;
+  for (const auto& [name, value] : h)
+    if (name == "eroded_elements") eroded = value;
+  double mass = 0;
+  for (std::size_t n = 0; n < fem->points().count; ++n) mass += fem->points().m(n);
+  const EnergyTerms e = fem->energy();
+  std::printf(
+      "eroding Taylor bar: %.0f of %zu elements eroded, eroded energy %.3f J (%.2f %% of "
+      "the initial), energy error %.1e, mass %.17g -> %.17g kg\n",
+      eroded, fem->elementCount(), e.eroded, 100 * e.eroded / e0.total(),
+      std::abs(e.total() - e0.total()) / e0.total(), mass0, mass);
+  EXPECT_GT(eroded, 0);
+  EXPECT_GT(e.eroded, 0);
+  EXPECT_EQ(mass, mass0);
+  EXPECT_LT(std::abs(e.total() - e0.total()), 0.01 * e0.total());
+}
+
+// One element stretched along x at a constant rate erodes in the step in which its principal
+// engineering strain passes the criterion, and after that carries no force.
+TEST(Fem, PrincipalStrainErosionDeletesTheElementWhenItPassesTheCriterion) {
+  Material m = elastic(2700, 70e9, 0.33);
+  m.erosion.principalStrain = 0.2;
+  Options o;
+  o.hourglassCoefficient = 0;
+  Solver s(o, {m}, {"cube"});
+  s.addBody(boxMesh(Vec3(0, 0, 0), Vec3(1e-3, 1e-3, 1e-3), 1e-3), 0, 0, Vec3::Zero(), 0, 1e-3);
+  s.finalise(0);
+  const double rate = 1e4;  // 1/s: v_x = rate x_0 keeps the stretch 1 + rate t
+  // Driven nodes: the velocities set, the accelerations of the last evaluation cleared so that
+  // the drift moves the nodes by dt v exactly.
+  auto drive = [&] {
+    const MotionView<3> mv = s.motion();
+    for (std::size_t n = 0; n < s.nodeCount(); ++n) {
+      s.velocities()[n] = Vec3(rate * (s.positions()[n].x() > 0.5e-3 ? 1e-3 : 0.0), 0, 0);
+      for (int d = 0; d < 3; ++d) mv.a[3 * n + d] = 0;
+    }
+  };
+  drive();
+  s.initialise();
+  const double dt = 1e-8;
+  double t = 0, erodedAt = -1;
+  for (int k = 0; k < 4000 && erodedAt < 0; ++k) {
+    drive();
+    s.drift(dt);
+    s.evaluate(t + dt, dt);
+    t += dt;
+    for (const auto& [name, value] : s.history())
+      if (name == "eroded_elements" && value > 0) erodedAt = t;
+  }
+  ASSERT_GT(erodedAt, 0) << "the element never eroded";
+  // The stretch at the end of a step is 1 + rate t; the criterion is met in the step that takes
+  // it past 1.2.
+  EXPECT_NEAR(erodedAt, 0.2 / rate, dt * (1 + 1e-9));
+  for (std::size_t n = 0; n < s.nodeCount(); ++n) EXPECT_EQ(s.accelerations()[n].norm(), 0.0);
+  double mass = 0;
+  for (std::size_t n = 0; n < s.nodeCount(); ++n) mass += s.points().m(n);
+  EXPECT_NEAR(mass, 2700 * 1e-9, 1e-9 * 2700 * 1e-9);
+}
+
+}  // namespace
+}  // namespace shatter::fem
