@@ -41,12 +41,6 @@ std::unique_ptr<Solver> buildSolver(const Config& cfg, const std::vector<int>& b
   if (cfg.dimension != 3)
     throw InputError("solver fem runs in 3D (hex8 elements): the deck needs dimension: 3",
                      first.where);
-  // Bodies of one FEM solver do not yet meet through contact: two would pass through each other.
-  if (bodies.size() > 1)
-    throw InputError("body '" + cfg.bodies[bodies[1]].name +
-                         "': FEM contact between bodies does not exist yet, so a run holds one "
-                         "FEM body",
-                     cfg.bodies[bodies[1]].where);
   std::vector<std::string> names;
   for (const auto& b : cfg.bodies) names.push_back(b.name);
   auto solver = std::make_unique<Solver>(cfg.fem, cfg.materials, names);

@@ -16,6 +16,9 @@ struct Options {
   // Artificial bulk viscosity in compression (von Neumann-Richtmyer quadratic plus a linear
   // term): q = rho l (c_q l tr(D)^2 - c_l c tr(D)) when tr(D) < 0, l = V^(1/3).
   double quadraticViscosity = 1.5, linearViscosity = 0.06;
+  // Contact penalty as a multiple of E h (N/m, h the node's element size): a node d behind a
+  // face of another body is pushed back by contact_penalty E h d.
+  double contactPenalty = 1.0;
   double cfl = 0.9;  // fraction of the element's stable step l_e / (Q + sqrt(Q^2 + c^2))
 };
 

@@ -96,6 +96,14 @@ void Solver::finalise(std::int64_t firstId) {
   damage_.assign(ne, 0.0);
   eroded_.assign(ne, 0), erodedEnergy_.assign(ne, 0.0);
   x0_ = x_;
+  std::vector<std::int32_t> bodies(nodeBody_.begin(), nodeBody_.end());
+  std::sort(bodies.begin(), bodies.end());
+  contactActive_ = std::unique(bodies.begin(), bodies.end()) - bodies.begin() > 1;
+  surfaceNode_.assign(nn, 0);
+  fContact_.assign(nn, Vec3::Zero()), fContactOld_.assign(nn, Vec3::Zero());
+  dx_.assign(nn, Vec3::Zero());
+  contactStiffness_.assign(nn, 0.0), contactRow_.assign(nn, 0.0), previousDepth_.assign(nn, 0.0);
+  for (const double h : nodeSize_) maxSize_ = std::max(maxSize_, h);
   offsets_.assign(nn + 1, 0);
   for (const auto& h : hex_)
     for (const int a : h) ++offsets_[a + 1];
@@ -104,10 +112,14 @@ void Solver::finalise(std::int64_t firstId) {
   std::vector<std::int32_t> fill(offsets_.begin(), offsets_.end() - 1);
   for (std::size_t e = 0; e < ne; ++e)  // elements in order: a fixed gather order
     for (int k = 0; k < 8; ++k) entries_[fill[hex_[e][k]]++] = static_cast<std::int32_t>(8 * e + k);
+  for (std::size_t n = 0; n < nn; ++n)
+    contactStiffness_[n] =
+        options_.contactPenalty * youngs_[material_[entries_[offsets_[n]] / 8]] * nodeSize_[n];
 }
 
 void Solver::initialise() {
   elementForces(0.0, 0.0);
+  findContacts();
   gatherForces();
   checkState(0.0);
 }
@@ -119,7 +131,7 @@ void Solver::halfKick(double dt, bool move) {
     v_[i] += 0.5 * dt * a_[i];
     for (int d = 0; d < 3; ++d)
       if (constraint_[i] >> d & 1) v_[i][d] = 0;
-    if (move) x_[i] += dt * v_[i];
+    if (move) dx_[i] = dt * v_[i], x_[i] += dx_[i];
   }
 }
 
@@ -133,6 +145,9 @@ void Solver::evaluate(double time, double dt) {
   auto t0 = Clock::now();
   elementForces(time, dt);
   times_.elements += since(t0);
+  t0 = Clock::now();
+  findContacts();
+  times_.contact += since(t0);
   t0 = Clock::now();
   gatherForces();
   times_.integration += since(t0);
@@ -150,7 +165,8 @@ void Solver::elementForces(double time, double dt) {
   const double kappa = options_.hourglassCoefficient;
   const bool stiffness = options_.hourglass == Hourglass::Stiffness;
   const double cq = options_.quadraticViscosity, cl = options_.linearViscosity;
-#pragma omp parallel for schedule(static)
+  int newlyEroded = 0;
+#pragma omp parallel for schedule(static) reduction(| : newlyEroded)
   for (std::int64_t e = 0; e < ne; ++e) {
     if (eroded_[e]) continue;  // its forces stay zero, its step infinite
     const auto& n = hex_[e];
@@ -223,6 +239,7 @@ void Solver::elementForces(double time, double dt) {
     }
     if (erode && !bad_[e]) {
       eroded_[e] = 1;
+      newlyEroded = 1;
       erodedEnergy_[e] = mass_[e] * s.e;
       force_[e] = kNoForce;
       dtElement_[e] = std::numeric_limits<double>::infinity();
@@ -273,6 +290,7 @@ void Solver::elementForces(double time, double dt) {
       hourglassWork_[e] += hgWork;
     }
   }
+  if (newlyEroded) surfaceDirty_ = true;
 }
 
 void Solver::gatherForces() {
@@ -288,9 +306,15 @@ void Solver::gatherForces() {
     }
     nodeRho_[i] = rho_[entries_[offsets_[i]] / 8];
     nodeDamage_[i] = damage;
+    if (contactActive_) f += fContact_[i];
     a_[i] = f / m_[i];
     for (int d = 0; d < 3; ++d)
       if (constraint_[i] >> d & 1) a_[i][d] = 0;
+  }
+  if (contactActive_) {
+    // Work on the contact springs over the step (trapezoidal), summed in node order.
+    for (std::int64_t i = 0; i < nn; ++i)
+      contactWork_ -= 0.5 * (fContactOld_[i] + fContact_[i]).dot(dx_[i]);
   }
 }
 
@@ -326,8 +350,24 @@ void Solver::checkState(double time) const {
 double Solver::stableStep() const {
   double dt = std::numeric_limits<double>::infinity();
   const auto ne = static_cast<std::int64_t>(hex_.size());
+  if (!contactActive_) {
 #pragma omp parallel for schedule(static) reduction(min : dt)
-  for (std::int64_t e = 0; e < ne; ++e) dt = std::min(dt, dtElement_[e]);
+    for (std::int64_t e = 0; e < ne; ++e) dt = std::min(dt, dtElement_[e]);
+  } else {
+    // The element's frequency 2 / dt_e with its nodes' contact springs: the Gershgorin row sum
+    // of the present contacts over the node's mass, and at least 8 k / m, that of a node that
+    // pushes on a face and carries the reactions of up to three more (contacts that start within
+    // the step are not known when the step is chosen).
+#pragma omp parallel for schedule(static) reduction(min : dt)
+    for (std::int64_t e = 0; e < ne; ++e) {
+      if (eroded_[e]) continue;
+      double spring = 0;
+      for (const int a : hex_[e])
+        spring = std::max(spring, std::max(8 * contactStiffness_[a], contactRow_[a]) / m_[a]);
+      const double w = 2 / dtElement_[e];
+      dt = std::min(dt, 2 / std::sqrt(w * w + spring));
+    }
+  }
   return options_.cfl * dt;
 }
 
@@ -421,6 +461,9 @@ void Solver::save(ArchiveWriter& out) const {
   out.put("fem/dt_element", dtElement_), out.put("fem/hourglass_work", hourglassWork_);
   out.put("fem/hourglass_q", hourglassQ_);
   out.put("fem/eroded", eroded_), out.put("fem/eroded_energy", erodedEnergy_);
+  out.put("fem/f_contact", fContact_), out.put("fem/contact_row", contactRow_);
+  out.put("fem/contact_depth", previousDepth_);
+  out.put("fem/contact_work", std::vector<double>{contactWork_});
 }
 
 void Solver::restore(const ArchiveReader& in, double, double, long) {
@@ -436,6 +479,12 @@ void Solver::restore(const ArchiveReader& in, double, double, long) {
   get("fem/dt_element", dtElement_), get("fem/hourglass_work", hourglassWork_);
   get("fem/hourglass_q", hourglassQ_);
   get("fem/eroded", eroded_), get("fem/eroded_energy", erodedEnergy_);
+  get("fem/f_contact", fContact_), get("fem/contact_row", contactRow_);
+  get("fem/contact_depth", previousDepth_);
+  std::vector<double> work(1);
+  get("fem/contact_work", work);
+  contactWork_ = work[0];
+  surfaceDirty_ = true;
   // The published node density and damage follow from the restored elements.
   for (std::size_t e = 0; e < hex_.size(); ++e) damage_[e] = state_[e].damage;
   for (std::size_t i = 0; i < x_.size(); ++i) {
@@ -462,6 +511,8 @@ EnergyTerms Solver::energy() const {
       e.internal += mass_[k] * state_[k].e;
   e.hourglass = hourglassEnergy();
   e.hasErosion = erosion_;
+  e.hasContact = contactActive_;
+  e.contact = contactWork_;
   return e;
 }
 
@@ -472,11 +523,14 @@ std::vector<std::pair<std::string, double>> Solver::history() const {
   return {{"elements", static_cast<double>(hex_.size())},
           {"hourglass_energy_J", hourglassEnergy()},
           {"eroded_elements", count},
-          {"eroded_energy_J", energy}};
+          {"eroded_energy_J", energy},
+          {"contacts", static_cast<double>(contacts_)}};
 }
 
 PhaseSeconds Solver::phaseSeconds() const {
-  return {{"elements", times_.elements}, {"integration", times_.integration}};
+  return {{"elements", times_.elements},
+          {"contact", times_.contact},
+          {"integration", times_.integration}};
 }
 
 std::size_t Solver::memoryBytes() const {

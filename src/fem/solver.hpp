@@ -33,6 +33,15 @@
 //   principal strain lambda_max(F) - 1 with F = (1/V_0) sum_a x_a (x) dV_0/dX_a, or its stable
 //   step) are met is deleted: its forces and step leave the solution, its mass and momentum stay
 //   on its nodes, its internal energy is booked as eroded energy.
+// - Contact between bodies: a surface node (of an exposed face of a live element) behind a
+//   surface triangle of another body (each exposed quad split in two), within half an element
+//   size and inside the triangle, is pushed out along the triangle's normal by
+//   contact_penalty E h d (d the depth, h the node's element size); the reaction goes to the
+//   triangle's nodes with the projection's barycentric weights, so momentum is conserved to
+//   round-off. A contact counts only if the node came through that face: at the start of the
+//   step it was in front of it, or no deeper than its contact then. The candidates come from a cell
+//   search (sorted cell keys) over the triangles. Surfaces are rebuilt when an element erodes. The
+//   springs' frequency sqrt(2 k / m) enters the time step. No friction and no self-contact yet.
 // - Lumped masses rho_0 V_0 / 8 per node; central differences through the run's drift /
 //   evaluate / kick. Boundary planes hold the normal velocity (symmetry, roller) or every
 //   component (fixed) of the nodes on them.
@@ -100,6 +109,8 @@ class Solver final : public BodySolver<3> {
  private:
   // v += dt/2 a with the held components zeroed; then x += dt v when `move` (the drift).
   void halfKick(double dt, bool move);
+  void refreshSurface();
+  void findContacts();
   void elementForces(double time, double dt);
   void gatherForces();
   void checkState(double time) const;
@@ -130,13 +141,35 @@ class Solver final : public BodySolver<3> {
   std::vector<std::uint8_t> eroded_;             // 1: deleted by its material's criteria
   std::vector<double> erodedEnergy_;             // its internal energy when it went, J
 
+  // Contact (fem/contact.cpp): the surface triangles (two per exposed face of a live element,
+  // outward), the nodes on them, and per surface node the face it is pushed out of.
+  struct Contact {
+    int node = -1, tri = -1;
+    Vec3 weight, normal;  // barycentric weights of the projection on the face; its unit normal
+    double depth = 0;     // m
+  };
+  bool contactActive_ = false;  // two or more bodies
+  bool surfaceDirty_ = true;    // an element eroded since the surface was made
+  double maxSize_ = 0;          // the largest element size, m
+  std::vector<std::array<int, 3>> surfaceTri_;
+  std::vector<std::uint8_t> surfaceNode_;
+  std::vector<std::int32_t> surfaceNodes_;
+  std::vector<std::pair<std::uint64_t, std::int32_t>> cellTris_;
+  std::vector<Contact> nodeContact_;
+  std::vector<Vec3> fContact_, fContactOld_, dx_;  // contact forces now and before; dt v
+  std::vector<double> contactStiffness_;           // contact_penalty E h per node, N/m
+  std::vector<double> contactRow_;                 // Gershgorin row sum of the contacts, N/m
+  std::vector<double> previousDepth_;              // each node's contact depth last step, m
+  double contactWork_ = 0;                         // work done on the contact springs, J
+  std::size_t contacts_ = 0;
+
   // Gather lists: node n's element corners entries_[offsets_[n] .. offsets_[n+1]) as 8 e + k.
   std::vector<std::int32_t> offsets_, entries_;
 
   mutable std::vector<double> fieldCache_;
   mutable std::vector<std::int32_t> intCache_;
   struct Times {
-    double elements = 0, integration = 0;
+    double elements = 0, contact = 0, integration = 0;
   };
   mutable Times times_;
 };

@@ -234,12 +234,6 @@ Config readDeck(const std::string& path) {
         r.fail(sn,
                "an FEM body is a box or a cylinder (hex8 meshes); a sphere needs the tet4 "
                "element, which does not exist yet");
-      for (const auto& other : cfg.bodies)
-        if (other.solver == "fem")
-          r.fail(sn,
-                 "FEM contact between bodies does not exist yet, so a run holds one FEM body "
-                 "('" +
-                     other.name + "' is one)");
     }
     cfg.bodies.push_back(b);
   }
@@ -259,6 +253,11 @@ Config readDeck(const std::string& path) {
         r.fail(pair[1], "body '" + pair[1].Scalar() +
                             "' is bonded to itself: a bonded pair "
                             "names two different bodies");
+      for (int m = 0; m < 2; ++m)
+        if (cfg.bodies[k[m]].solver == "fem")
+          r.fail(pair[m], "body '" + pair[m].Scalar() +
+                              "' is an FEM body: FEM bodies meet through contact, they are not "
+                              "bonded yet");
       cfg.bonded.emplace_back(k[0], k[1]);
     }
   }

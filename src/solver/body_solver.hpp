@@ -30,7 +30,7 @@ struct EnergyTerms {
   double kinetic = 0, internal = 0;
   double joint = 0, fracture = 0, contact = 0;
   double hourglass = 0, eroded = 0;
-  bool jointsAndContact = false, hasHourglass = false, hasErosion = false;
+  bool jointsAndContact = false, hasContact = false, hasHourglass = false, hasErosion = false;
   Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
   double momentumScale = 0;  // sum of m |v|, the scale of a relative momentum error
   double total() const {
@@ -40,8 +40,8 @@ struct EnergyTerms {
   std::vector<std::pair<std::string, double>> columns() const {
     std::vector<std::pair<std::string, double>> c{{"kinetic", kinetic}, {"internal", internal}};
     if (jointsAndContact)
-      c.insert(c.end(),
-               {{"joint_elastic", joint}, {"joint_fracture", fracture}, {"contact", contact}});
+      c.insert(c.end(), {{"joint_elastic", joint}, {"joint_fracture", fracture}});
+    if (jointsAndContact || hasContact) c.emplace_back("contact", contact);
     if (hasHourglass) c.emplace_back("hourglass", hourglass);
     if (hasErosion) c.emplace_back("eroded", eroded);
     c.emplace_back("total", total());
@@ -52,6 +52,7 @@ struct EnergyTerms {
     joint += o.joint, fracture += o.fracture, contact += o.contact, hourglass += o.hourglass;
     eroded += o.eroded;
     jointsAndContact = jointsAndContact || o.jointsAndContact;
+    hasContact = hasContact || o.hasContact;
     hasHourglass = hasHourglass || o.hasHourglass, hasErosion = hasErosion || o.hasErosion;
     momentumScale += o.momentumScale;
     return *this;

@@ -407,5 +407,66 @@ TEST(Fem, PrincipalStrainErosionDeletesTheElementWhenItPassesTheCriterion) {
   EXPECT_NEAR(mass, 2700 * 1e-9, 1e-9 * 2700 * 1e-9);
 }
 
+// Two elastic aluminium blocks meet head on at 2 x 20 m/s through the penalty contact and
+// rebound. Momentum is conserved to round-off at every step. The energy (kinetic + internal +
+// hourglass + contact work) closes within 1 % at contact_penalty 0.1; the error of a penalty
+// contact is made where a contact starts inside a step (the spring takes up the depth reached by
+// then at once), so it grows with the penalty: printed for 0.1, 1 (the default) and 10.
+double twoBlockImpact(double penalty, double& worstMomentum, double vFinal[2]) {
+  const double size = 1e-3, v0 = 20;
+  Options o;
+  o.linearViscosity = o.quadraticViscosity = 0;  // elastic: no bulk viscosity
+  o.contactPenalty = penalty;
+  Solver s(o, {elastic(2700, 70e9, 0.33)}, {"left", "right"});
+  // A gap of a tenth of an element between them; the right block is narrower (its edges land on
+  // the left block's face).
+  s.addBody(boxMesh(Vec3(-6e-3, 0, 0), Vec3(-0.05e-3, 4e-3, 4e-3), size), 0, 0, Vec3(v0, 0, 0), 0,
+            size);
+  s.addBody(boxMesh(Vec3(0.05e-3, 0.5e-3, 0.5e-3), Vec3(6.05e-3, 3.5e-3, 3.5e-3), size), 1, 0,
+            Vec3(-v0, 0, 0), 0, size);
+  s.finalise(0);
+  s.initialise();
+  const EnergyTerms e0 = s.energy();
+  EXPECT_TRUE(e0.hasContact);
+  double t = 0, worstEnergy = 0, most = 0;
+  worstMomentum = 0;
+  // The pulse crosses each 6 mm block and back in about 2 x 6 mm / 5 km/s = 2.4 us; run 6 us.
+  while (t < 6e-6) {
+    step(s, t, s.stableStep());
+    const EnergyTerms e = s.energy();
+    worstMomentum = std::max(worstMomentum, (e.momentum - e0.momentum).norm() / e0.momentumScale);
+    worstEnergy = std::max(worstEnergy, std::abs(e.total() - e0.total()) / e0.total());
+    for (const auto& [name, value] : s.history())
+      if (name == "contacts") most = std::max(most, value);
+  }
+  EXPECT_GT(most, 0);
+  double p[2] = {0, 0}, m[2] = {0, 0};
+  for (std::size_t n = 0; n < s.nodeCount(); ++n) {
+    const int b = s.points().body(n);
+    p[b] += s.points().m(n) * s.velocities()[n].x(), m[b] += s.points().m(n);
+  }
+  vFinal[0] = p[0] / m[0], vFinal[1] = p[1] / m[1];
+  std::printf(
+      "two-block impact, contact_penalty %g: up to %.0f contacts, momentum error %.1e, "
+      "energy error %.2e, final velocities %.2f and %.2f m/s (from %+.0f, %+.0f)\n",
+      penalty, most, worstMomentum, worstEnergy, vFinal[0], vFinal[1], v0, -v0);
+  return worstEnergy;
+}
+
+TEST(Fem, ElasticImpactOfTwoBodiesConservesMomentumAndEnergy) {
+  double momentum, v[2];
+  const double soft = twoBlockImpact(0.1, momentum, v);
+  EXPECT_LT(momentum, 1e-12);
+  EXPECT_LT(soft, 0.01);
+  EXPECT_LT(v[0], 0);  // both rebounded
+  EXPECT_GT(v[1], 0);
+  const double standard = twoBlockImpact(1.0, momentum, v);
+  EXPECT_LT(momentum, 1e-12);
+  const double stiff = twoBlockImpact(10.0, momentum, v);
+  EXPECT_LT(momentum, 1e-12);
+  EXPECT_LT(soft, standard);
+  EXPECT_LT(standard, stiff);
+}
+
 }  // namespace
 }  // namespace shatter::fem
