@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Quick start 2: set up, build and run every test (ctest), then the unit and verification tests
-# again under AddressSanitizer + UBSan (the long validation runs are left to the Release pass).
+# again under AddressSanitizer + UBSan (the long validation runs and cross-checks are left to the
+# Release pass).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -12,7 +13,7 @@ if [ "${SHATTER_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake --build build-asan --target shatter_tests shatter
   export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
   export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
-  build-asan/shatter_tests --gtest_filter='-RubberRings.*:FlyerPlate.*'
+  build-asan/shatter_tests --gtest_filter='-RubberRings.*:FlyerPlate.*:Fem.TaylorBar*'
   for deck in tests/decks/bad/*.yaml; do
     bash tests/cli/bad_deck.sh build-asan/shatter "$deck" > /dev/null
   done

@@ -332,13 +332,14 @@ TEST(Fem, TaylorBarLengthAgreesWithSphWithinThreePercent) {
   EXPECT_LT(std::abs(e.total() - e0), 1e-3 * e0);
 }
 
-// The FEM Taylor bar with its material eroded at a plastic strain of 1 (the foot reaches about 2):
-// elements go, the nodal masses stay what they were, and kinetic + internal + hourglass + eroded
-// energy closes within 1 % (the eroded energy is what the deleted elements held).
+// The FEM Taylor bar at 1 mm with its material eroded at a plastic strain of 1 (the foot reaches
+// about 2): elements go, the nodal masses stay what they were, and kinetic + internal + hourglass +
+// eroded energy closes within 1 % (the eroded energy is what the deleted elements held).
 TEST(Fem, ErosionKeepsMassAndClosesTheEnergyBalance) {
   Config cfg =
       readDeck(std::string(SHATTER_SOURCE_DIR) + "/examples/taylor-bar-copper-fem-3d-quarter.yaml");
   cfg.materials[0].erosion.plasticStrain = 1.0;
+  cfg.bodies[0].resolution = 1e-3;  // 1 mm: 416 elements, quick under the sanitizers too
   auto fem = buildSolver(cfg, {0}, 0);
   fem->initialise();
   const EnergyTerms e0 = fem->energy();
