@@ -1,8 +1,10 @@
 # Taylor impact of an OFHC copper bar (Johnson-Cook strength and fracture) on a rigid wall in
 # 3D: a quarter of the 7.6 mm diameter, 25.4 mm long cylinder at 190 m/s, with symmetry planes
-# x = 0 and y = 0. The reference for examples/taylor-bar-copper-axisymmetric.yaml at the same
-# spacing (final length, foot diameter): 17.7 mm and 13.8 mm at 80 us. About 1 minute on
-# 1 core at 0.5 mm:
+# x = 0 and y = 0. The wall z = 0 is a stonewall: it pushes and never pulls, so the bar can
+# rebound, and its force (on the quarter model: a quarter of the whole bar's) is the history's
+# sph_anvil_force_N, plotted in plots/sph_anvil_force.png. Energy holds to 4e-5. The reference
+# for examples/taylor-bar-copper-axisymmetric.yaml at the same spacing (final length, foot
+# diameter): 17.1 mm and 15.0 mm at 80 us. About 25 s on 2 cores at 0.5 mm:
 #   build/shatter run examples/taylor-bar-copper-3d-quarter.yaml
 problem: taylor-bar-copper-3d-quarter
 dimension: 3
@@ -16,7 +18,7 @@ bodies:
 boundaries:
   - {type: symmetry, plane: x = 0}
   - {type: symmetry, plane: y = 0}
-  - {type: fixed, plane: z = 0}
+  - {type: stonewall, plane: z = 0, name: anvil}
 gauges:
   tail: {type: velocity, body: bar, at: [0.1 mm, 0.1 mm, 25.3 mm]}
 output: {every: 10 us, fields: [velocity, pressure, plastic_strain, damage, stress]}

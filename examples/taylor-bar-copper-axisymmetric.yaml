@@ -3,10 +3,11 @@
 # meridian plane (r, z) = (x, y) with masses per radian (dimension: axisymmetric; the axis x = 0
 # is a mirror plane the deck adds by itself). Shows the mushroomed foot, the shortened bar and
 # the adiabatic heating of a real cylinder at the cost of a 2D run; totals in summary.json are
-# full-body values (2 pi x the per-radian sums). Against the 3D quarter model at the same
-# spacing (examples/taylor-bar-copper-3d-quarter.yaml, 0.5 mm, 80 us): final length 18.8 mm vs
-# 17.7 mm (+6 %), foot diameter 10.8 mm vs 13.8 mm (-22 %): the 3 % agreement the method aims
-# at is not reached yet (see tests/verification/test_axisymmetric.cpp). About 10 s on 1 core at
+# full-body values (2 pi x the per-radian sums), and so is the stonewall's force. Against the
+# 3D quarter model at the same spacing (examples/taylor-bar-copper-3d-quarter.yaml, 0.5 mm,
+# 80 us, both on a stonewall): final length 18.8 mm vs 17.1 mm (+10 %), foot diameter 11.3 mm
+# vs 15.0 mm (-25 %): the 3 % agreement the method aims at is not reached yet (see
+# tests/verification/test_axisymmetric.cpp). About 10 s on 1 core at
 # 0.5 mm, about 2 minutes (estimated: 8x the work) at this deck's 0.25 mm:
 #   build/shatter run examples/taylor-bar-copper-axisymmetric.yaml
 problem: taylor-bar-copper-axisymmetric
@@ -19,7 +20,7 @@ bodies:
     box: {min: [0, 0], max: [3.8 mm, 25.4 mm]}
     velocity: [0, -190 m/s]
 boundaries:
-  - {type: fixed, plane: y = 0}
+  - {type: stonewall, plane: y = 0, name: anvil}
 gauges:
   tail: {type: velocity, body: bar, at: [0, 25.3 mm]}
 output: {every: 10 us, fields: [velocity, pressure, plastic_strain, damage, stress]}

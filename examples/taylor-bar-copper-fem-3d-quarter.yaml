@@ -1,9 +1,9 @@
 # The copper Taylor bar of examples/taylor-bar-copper-3d-quarter.yaml with hex8 finite elements
 # (solver: fem): a quarter of the 7.6 mm diameter, 25.4 mm long OFHC copper cylinder (Johnson-Cook
 # strength and fracture) at 190 m/s onto a rigid wall, meshed as an O-grid of 0.5 mm elements and
-# clipped to x >= 0, y >= 0 by the symmetry planes. The wall is frictionless: a symmetry plane
-# z = 0 holds the normal velocity of the base nodes and lets them slide (a fixed plane would glue
-# them, a sticking wall). About 10 seconds on 1 core:
+# clipped to x >= 0, y >= 0 by the symmetry planes. The wall z = 0 is a frictionless stonewall:
+# it pushes the nodes that reach it (a penalty spring) and never pulls, so the bar can rebound;
+# its force on the quarter model is the history's fem_anvil_force_N. About 15 seconds on 1 core:
 #   build/shatter run examples/taylor-bar-copper-fem-3d-quarter.yaml
 problem: taylor-bar-copper-fem-3d-quarter
 dimension: 3
@@ -18,7 +18,7 @@ bodies:
 boundaries:
   - {type: symmetry, plane: x = 0}
   - {type: symmetry, plane: y = 0}
-  - {type: symmetry, plane: z = 0}
+  - {type: stonewall, plane: z = 0, name: anvil}
 gauges:
   tail: {type: velocity, body: bar, at: [0.1 mm, 0.1 mm, 25.3 mm]}
 output: {every: 10 us, fields: [velocity, pressure, plastic_strain, damage, stress]}

@@ -4,8 +4,10 @@
 
 Usage: python3 scripts/plot_run.py RUN_DIR
 
-Reads RUN_DIR/gauges/*.csv, RUN_DIR/energy.csv and RUN_DIR/summary.json
-(each optional) and writes RUN_DIR/plots/NAME.png and RUN_DIR/plots/energy.png.
+Reads RUN_DIR/gauges/*.csv, RUN_DIR/energy.csv, RUN_DIR/history.csv and
+RUN_DIR/summary.json (each optional) and writes RUN_DIR/plots/NAME.png for each
+gauge, RUN_DIR/plots/energy.png, and RUN_DIR/plots/QUANTITY.png for each column of
+the history (a wall's force, broken joints).
 """
 import csv
 import json
@@ -24,7 +26,8 @@ FIGSIZE = (7.0, 4.5)
 # Column-name unit suffix -> (display unit, scale factor), longest suffixes first.
 UNITS = [
     ("m_per_s", "m/s", 1.0), ("J_per_m", "J/m", 1.0), ("kg_per_m3", "kg/m³", 1.0),
-    ("per_s", "1/s", 1.0), ("GPa", "MPa", 1e3), ("MPa", "MPa", 1.0),
+    ("N_per_m2", "MN/m²", 1e-6), ("N_per_m", "kN/m", 1e-3), ("per_s", "1/s", 1.0),
+    ("N", "kN", 1e-3), ("GPa", "MPa", 1e3), ("MPa", "MPa", 1.0),
     ("Pa", "MPa", 1e-6), ("J", "J", 1.0), ("K", "K", 1.0), ("kg", "kg", 1.0),
     ("mm", "mm", 1.0), ("m", "m", 1.0), ("s", "s", 1.0),
 ]
@@ -140,6 +143,39 @@ def plot_gauge(path, out_dir, summary):
     return out
 
 
+def plot_history(path, out_dir, summary):
+    """One plot per column of history.csv (sph_anvil_force_N -> sph_anvil_force.png)."""
+    table = read_csv(path)
+    if table is None or table[0][0] != "time_s":
+        return []
+    names, data = table
+    t_us = data[:, 0] * 1e6
+    written = []
+    for i, name in enumerate(names[1:], start=1):
+        q, unit, scale = split_column(name)
+        fig, ax = plt.subplots(figsize=FIGSIZE)
+        ax.plot(t_us, data[:, i] * scale, lw=1.6)
+        ax.margins(y=0.08)
+        ax.set_xlabel("time (µs)")
+        ax.set_ylabel(label(name))
+        ax.set_title(title(q, summary))
+        ax.grid(True, alpha=0.3)
+        fig.tight_layout()
+        stem = name[: -len(unit_suffix(name)) - 1] if unit_suffix(name) else name
+        out = os.path.join(out_dir, stem + ".png")
+        fig.savefig(out, dpi=DPI)
+        plt.close(fig)
+        written.append(out)
+    return written
+
+
+def unit_suffix(name):
+    for suffix, _, _ in UNITS:
+        if name.endswith("_" + suffix):
+            return suffix
+    return ""
+
+
 def plot_energy(path, out_dir, summary):
     table = read_csv(path)
     if table is None or table[0][0] != "time_s":
@@ -199,6 +235,9 @@ def main(argv):
     energy = os.path.join(run_dir, "energy.csv")
     if os.path.isfile(energy):
         written.append(plot_energy(energy, out_dir, summary))
+    history = os.path.join(run_dir, "history.csv")
+    if os.path.isfile(history):
+        written.extend(plot_history(history, out_dir, summary))
     written = [w for w in written if w]
     for w in written:
         print(w)

@@ -43,7 +43,7 @@ std::unique_ptr<Solver> buildSolver(const Config& cfg, const std::vector<int>& b
   for (const auto& [a, c] : cfg.bonded)
     if (member(a) && member(c)) solver->tie(a, c, cfg.bodies[a].where);
   for (const int bi : bodies) solver->seedCracks(bi, cfg.bodies[bi].cracks);
-  for (const auto& bc : cfg.boundaries) solver->addPlane(bc.axis, bc.position, bc.noSlip);
+  for (const auto& bc : cfg.boundaries) solver->addPlane(bc.axis, bc.position, bc.noSlip());
   solver->finalise(firstId);
   return solver;
 }

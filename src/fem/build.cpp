@@ -44,12 +44,24 @@ std::unique_ptr<Solver> buildSolver(const Config& cfg, const std::vector<int>& b
   std::vector<std::string> names;
   for (const auto& b : cfg.bodies) names.push_back(b.name);
   auto solver = std::make_unique<Solver>(cfg.fem, cfg.materials, names);
+  std::vector<std::size_t> above(cfg.boundaries.size(), 0);
+  std::size_t nodes = 0;
   for (const int bi : bodies) {
     const BodyConfig& b = cfg.bodies[bi];
     const HexMesh mesh = meshBody(cfg, b);
     solver->addBody(mesh, bi, b.material, b.velocity, b.internalEnergy, b.resolution);
+    for (std::size_t k = 0; k < cfg.boundaries.size(); ++k)
+      for (const auto& x : mesh.nodes)
+        above[k] += x[cfg.boundaries[k].axis] > cfg.boundaries[k].position;
+    nodes += mesh.nodes.size();
   }
-  for (const auto& bc : cfg.boundaries) solver->addPlane(bc.axis, bc.position, bc.noSlip);
+  for (std::size_t k = 0; k < cfg.boundaries.size(); ++k) {
+    const auto& bc = cfg.boundaries[k];
+    if (bc.type == BoundaryType::Stonewall)  // the material on the side of most nodes
+      solver->addWall(bc.axis, bc.position, bc.velocity, 2 * above[k] >= nodes ? 1 : -1, bc.name);
+    else
+      solver->addPlane(bc.axis, bc.position, bc.noSlip());
+  }
   solver->finalise(firstId);
   return solver;
 }

@@ -148,4 +148,27 @@ void Solver::findContacts() {
   }
 }
 
+void Solver::findWalls(double time) {
+  if (walls_.empty()) return;
+  // Node order, one thread: the same forces and sums on any number of threads.
+  std::swap(fWall_, fWallOld_);
+  std::fill(wallForceNow_.begin(), wallForceNow_.end(), 0.0);
+  for (std::size_t n = 0; n < x_.size(); ++n) {
+    fWall_[n].setZero();
+    wallRow_[n] = 0;
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      const Wall& wall = walls_[w];
+      // Height above the wall on the material's side; < 0 behind it.
+      const double height = wall.side * (x_[n][wall.axis] - (wall.position + wall.velocity * time));
+      // The spring enters the time step within an element of the wall: a node may reach it in
+      // the coming step.
+      if (height < nodeSize_[n]) wallRow_[n] += contactStiffness_[n];
+      if (height >= 0) continue;
+      const double push = -contactStiffness_[n] * height;  // N, along the material's side
+      fWall_[n][wall.axis] += wall.side * push;
+      wallForceNow_[w] += push;
+    }
+  }
+}
+
 }  // namespace shatter::fem

@@ -83,6 +83,10 @@ void Solver::addPlane(int axis, double position, bool fixed) {
     }
 }
 
+void Solver::addWall(int axis, double position, double velocity, int side, std::string name) {
+  walls_.push_back({axis, side, position, velocity, std::move(name)});
+}
+
 void Solver::finalise(std::int64_t firstId) {
   const std::size_t nn = x_.size(), ne = hex_.size();
   id_.resize(nn);
@@ -103,6 +107,10 @@ void Solver::finalise(std::int64_t firstId) {
   fContact_.assign(nn, Vec3::Zero()), fContactOld_.assign(nn, Vec3::Zero());
   dx_.assign(nn, Vec3::Zero());
   contactStiffness_.assign(nn, 0.0), contactRow_.assign(nn, 0.0), previousDepth_.assign(nn, 0.0);
+  if (!walls_.empty()) {
+    fWall_.assign(nn, Vec3::Zero()), fWallOld_.assign(nn, Vec3::Zero());
+    wallRow_.assign(nn, 0.0), wallForceNow_.assign(walls_.size(), 0.0);
+  }
   for (const double h : nodeSize_) maxSize_ = std::max(maxSize_, h);
   offsets_.assign(nn + 1, 0);
   for (const auto& h : hex_)
@@ -120,6 +128,7 @@ void Solver::finalise(std::int64_t firstId) {
 void Solver::initialise() {
   elementForces(0.0, 0.0);
   findContacts();
+  findWalls(0.0);
   gatherForces();
   checkState(0.0);
 }
@@ -147,6 +156,7 @@ void Solver::evaluate(double time, double dt) {
   times_.elements += since(t0);
   t0 = Clock::now();
   findContacts();
+  findWalls(time);
   times_.contact += since(t0);
   t0 = Clock::now();
   gatherForces();
@@ -307,6 +317,7 @@ void Solver::gatherForces() {
     nodeRho_[i] = rho_[entries_[offsets_[i]] / 8];
     nodeDamage_[i] = damage;
     if (contactActive_) f += fContact_[i];
+    if (!walls_.empty()) f += fWall_[i];
     a_[i] = f / m_[i];
     for (int d = 0; d < 3; ++d)
       if (constraint_[i] >> d & 1) a_[i][d] = 0;
@@ -316,6 +327,8 @@ void Solver::gatherForces() {
     for (std::int64_t i = 0; i < nn; ++i)
       contactWork_ -= 0.5 * (fContactOld_[i] + fContact_[i]).dot(dx_[i]);
   }
+  if (!walls_.empty())
+    for (std::int64_t i = 0; i < nn; ++i) wallWork_ -= 0.5 * (fWallOld_[i] + fWall_[i]).dot(dx_[i]);
 }
 
 void Solver::checkState(double time) const {
@@ -350,10 +363,12 @@ void Solver::checkState(double time) const {
 double Solver::stableStep() const {
   double dt = std::numeric_limits<double>::infinity();
   const auto ne = static_cast<std::int64_t>(hex_.size());
-  if (!contactActive_) {
+  if (!contactActive_ && walls_.empty()) {
 #pragma omp parallel for schedule(static) reduction(min : dt)
     for (std::int64_t e = 0; e < ne; ++e) dt = std::min(dt, dtElement_[e]);
   } else {
+    const bool walls = !walls_.empty();
+    const double bodies = contactActive_ ? 8 : 0;
     // The element's frequency 2 / dt_e with its nodes' contact springs: the Gershgorin row sum
     // of the present contacts over the node's mass, and at least 8 k / m, that of a node that
     // pushes on a face and carries the reactions of up to three more (contacts that start within
@@ -363,7 +378,9 @@ double Solver::stableStep() const {
       if (eroded_[e]) continue;
       double spring = 0;
       for (const int a : hex_[e])
-        spring = std::max(spring, std::max(8 * contactStiffness_[a], contactRow_[a]) / m_[a]);
+        spring = std::max(spring, (std::max(bodies * contactStiffness_[a], contactRow_[a]) +
+                                   (walls ? wallRow_[a] : 0.0)) /
+                                      m_[a]);
       const double w = 2 / dtElement_[e];
       dt = std::min(dt, 2 / std::sqrt(w * w + spring));
     }
@@ -464,6 +481,11 @@ void Solver::save(ArchiveWriter& out) const {
   out.put("fem/f_contact", fContact_), out.put("fem/contact_row", contactRow_);
   out.put("fem/contact_depth", previousDepth_);
   out.put("fem/contact_work", std::vector<double>{contactWork_});
+  if (!walls_.empty()) {
+    out.put("fem/f_wall", fWall_), out.put("fem/wall_row", wallRow_);
+    out.put("fem/wall_force", wallForceNow_);
+    out.put("fem/wall_work", std::vector<double>{wallWork_});
+  }
 }
 
 void Solver::restore(const ArchiveReader& in, double, double, long) {
@@ -484,6 +506,11 @@ void Solver::restore(const ArchiveReader& in, double, double, long) {
   std::vector<double> work(1);
   get("fem/contact_work", work);
   contactWork_ = work[0];
+  if (!walls_.empty()) {
+    get("fem/f_wall", fWall_), get("fem/wall_row", wallRow_), get("fem/wall_force", wallForceNow_);
+    get("fem/wall_work", work);
+    wallWork_ = work[0];
+  }
   surfaceDirty_ = true;
   // The published node density and damage follow from the restored elements.
   for (std::size_t e = 0; e < hex_.size(); ++e) damage_[e] = state_[e].damage;
@@ -513,6 +540,8 @@ EnergyTerms Solver::energy() const {
   e.hasErosion = erosion_;
   e.hasContact = contactActive_;
   e.contact = contactWork_;
+  e.hasBoundary = !walls_.empty();
+  e.boundary = wallWork_;
   return e;
 }
 
@@ -520,11 +549,14 @@ std::vector<std::pair<std::string, double>> Solver::history() const {
   double count = 0, energy = 0;
   for (std::size_t k = 0; k < hex_.size(); ++k)
     if (eroded_[k]) ++count, energy += erodedEnergy_[k];
-  return {{"elements", static_cast<double>(hex_.size())},
-          {"hourglass_energy_J", hourglassEnergy()},
-          {"eroded_elements", count},
-          {"eroded_energy_J", energy},
-          {"contacts", static_cast<double>(contacts_)}};
+  std::vector<std::pair<std::string, double>> h{{"elements", static_cast<double>(hex_.size())},
+                                                {"hourglass_energy_J", hourglassEnergy()},
+                                                {"eroded_elements", count},
+                                                {"eroded_energy_J", energy},
+                                                {"contacts", static_cast<double>(contacts_)}};
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    h.emplace_back(walls_[w].name + "_force_N", wallForceNow_[w]);
+  return h;
 }
 
 PhaseSeconds Solver::phaseSeconds() const {
@@ -540,7 +572,8 @@ std::size_t Solver::memoryBytes() const {
          bytes(material_) + bytes(body_) + bytes(volume0_) + bytes(mass_) + bytes(rho_) +
          bytes(dtElement_) + bytes(hourglassWork_) + bytes(state_) + bytes(force_) +
          bytes(hourglassQ_) + bytes(bad_) + bytes(damage_) + bytes(eroded_) + bytes(erodedEnergy_) +
-         bytes(x0_) + bytes(offsets_) + bytes(entries_);
+         bytes(x0_) + bytes(offsets_) + bytes(entries_) + bytes(fWall_) + bytes(fWallOld_) +
+         bytes(wallRow_);
 }
 
 }  // namespace shatter::fem

@@ -45,6 +45,11 @@
 // - Lumped masses rho_0 V_0 / 8 per node; central differences through the run's drift /
 //   evaluate / kick. Boundary planes hold the normal velocity (symmetry, roller) or every
 //   component (fixed) of the nodes on them.
+// - Stonewalls: rigid planes x_axis = position + velocity t that push and never pull. A node
+//   behind one by d is pushed out with the contact spring contact_penalty E h d along the wall's
+//   normal (no friction yet); the spring enters the time step for the nodes within an element of
+//   the wall. The work the nodes do on the walls (the springs' energy, less what a moving wall
+//   put in) is the energy balance's boundary term, and each wall's force is in the history.
 // - Parallel: the element loop writes only its own entries, nodes gather their elements' forces
 //   in a fixed order, so results do not depend on the thread count.
 #pragma once
@@ -72,6 +77,8 @@ class Solver final : public BodySolver<3> {
   // Holds the normal velocity (or, `fixed`, every component) of the nodes within 1e-6 of the
   // element size of the plane x_axis = position.
   void addPlane(int axis, double position, bool fixed);
+  // A stonewall x_axis = position + velocity t, the material on its `side` (+1: above).
+  void addWall(int axis, double position, double velocity, int side, std::string name);
   // Numbers the nodes from `firstId` and lays out the gather lists; call after the bodies.
   void finalise(std::int64_t firstId);
 
@@ -111,6 +118,7 @@ class Solver final : public BodySolver<3> {
   void halfKick(double dt, bool move);
   void refreshSurface();
   void findContacts();
+  void findWalls(double time);
   void elementForces(double time, double dt);
   void gatherForces();
   void checkState(double time) const;
@@ -162,6 +170,18 @@ class Solver final : public BodySolver<3> {
   std::vector<double> previousDepth_;              // each node's contact depth last step, m
   double contactWork_ = 0;                         // work done on the contact springs, J
   std::size_t contacts_ = 0;
+
+  // Stonewalls.
+  struct Wall {
+    int axis = 0, side = 1;
+    double position = 0, velocity = 0;  // at t = 0, m; m/s
+    std::string name;
+  };
+  std::vector<Wall> walls_;
+  std::vector<double> wallForceNow_;    // per wall: the nodes' push on it, N
+  std::vector<Vec3> fWall_, fWallOld_;  // per node: the walls' force now and before
+  std::vector<double> wallRow_;         // per node: the walls' springs (time step), N/m
+  double wallWork_ = 0;                 // work the nodes did on the walls, J
 
   // Gather lists: node n's element corners entries_[offsets_[n] .. offsets_[n+1]) as 8 e + k.
   std::vector<std::int32_t> offsets_, entries_;

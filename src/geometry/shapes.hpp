@@ -67,10 +67,11 @@ struct Lattice {
   double spacing = 0;     // mean spacing, cellVolume^(1/Dim)
 };
 
+// The lattice over the box [lo, hi] (a part of the bounding box: a body clipped by symmetry
+// planes is filled from the planes, so that its points lie half a cell from them).
 template <int Dim>
-Lattice<Dim> fillLattice(const Shape<Dim>& shape, double dx) {
-  const Vec<Dim> lo = std::visit([](const auto& s) { return s.lower(); }, shape);
-  const Vec<Dim> hi = std::visit([](const auto& s) { return s.upper(); }, shape);
+Lattice<Dim> fillLattice(const Shape<Dim>& shape, double dx, const Vec<Dim>& lo,
+                         const Vec<Dim>& hi) {
   Eigen::Matrix<long, Dim, 1> n;
   for (int d = 0; d < Dim; ++d) n[d] = std::max(1L, std::lround((hi[d] - lo[d]) / dx));
   Lattice<Dim> out;
@@ -89,6 +90,12 @@ Lattice<Dim> fillLattice(const Shape<Dim>& shape, double dx) {
     if (d == Dim) break;
   }
   return out;
+}
+
+template <int Dim>
+Lattice<Dim> fillLattice(const Shape<Dim>& shape, double dx) {
+  return fillLattice<Dim>(shape, dx, std::visit([](const auto& s) { return s.lower(); }, shape),
+                          std::visit([](const auto& s) { return s.upper(); }, shape));
 }
 
 }  // namespace shatter

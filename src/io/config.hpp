@@ -43,11 +43,19 @@ struct BodyConfig {
   SourceLocation where;
 };
 
+// A plane x[axis] = position (+ velocity t for a stonewall). A roller (symmetry plane) holds
+// the normal velocity and lets the material slide; a fixed plane holds the whole velocity and
+// carries tension (a clamped support); a stonewall is a rigid wall that pushes and never pulls.
+enum class BoundaryType { Roller, Fixed, Stonewall };
+
 struct BoundaryConfig {
   int axis = 0;
   double position = 0;
-  bool noSlip = false;  // fixed wall; false: roller (symmetry plane)
+  BoundaryType type = BoundaryType::Roller;
+  double velocity = 0;  // stonewall: the wall's velocity along the axis, m/s
+  std::string name;     // stonewall and fixed: names the wall's force in history.csv
   SourceLocation where;
+  bool noSlip() const { return type == BoundaryType::Fixed; }
 };
 
 // A programmed-burn source: a point (normal zero) or a plane through `point` with unit `normal`,

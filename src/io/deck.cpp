@@ -294,14 +294,33 @@ Config readDeck(const std::string& path) {
   if (const auto bs = root["boundaries"]) {
     if (!bs.IsSequence()) r.fail(bs, "boundaries must be a list");
     for (const auto& n : bs) {
-      r.allowKeys(n, {"type", "plane"}, "boundary");
+      r.allowKeys(n, {"type", "plane", "velocity", "name"}, "boundary");
       BoundaryConfig b;
       b.where = r.where(n);
       const std::string type = r.text(r.require(n, "type", "boundary"), "boundary type");
       if (type == "fixed")
-        b.noSlip = true;
+        b.type = BoundaryType::Fixed;
+      else if (type == "stonewall")
+        b.type = BoundaryType::Stonewall;
       else if (type != "roller" && type != "symmetry")
-        r.fail(n["type"], "unknown boundary type '" + type + "' (known: roller, symmetry, fixed)");
+        r.fail(n["type"],
+               "unknown boundary type '" + type + "' (known: roller, symmetry, fixed, stonewall)");
+      if (n["velocity"] && b.type != BoundaryType::Stonewall)
+        r.fail(n["velocity"], "only a stonewall moves: a " + type + " plane has no velocity");
+      b.velocity = r.quantity(n, "velocity", dim::velocity, Range::any(), 0.0);
+      if (n["name"] && b.type == BoundaryType::Roller)
+        r.fail(n["name"], "only a stonewall or a fixed plane has a name (its force is reported)");
+      b.name = "wall" + std::to_string(cfg.boundaries.size() + 1);
+      if (const auto nn = n["name"]) {
+        b.name = r.text(nn, "boundary name");
+        const bool ok = !b.name.empty() && std::all_of(b.name.begin(), b.name.end(), [](char c) {
+          return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+        });
+        if (!ok) r.fail(nn, "a boundary name is letters, digits, '_' and '-'");
+        for (const auto& other : cfg.boundaries)
+          if (other.type != BoundaryType::Roller && other.name == b.name)
+            r.fail(nn, "two walls are named '" + b.name + "'");
+      }
       const YAML::Node plane = r.require(n, "plane", "boundary");
       const std::string text = r.text(plane, "plane");
       const auto eq = text.find('=');
@@ -321,13 +340,21 @@ Config readDeck(const std::string& path) {
   // The axis of an axisymmetric run is a mirror plane: v_r reflects (a roller at r = 0). A
   // clamped axis would also stop v_z there, which no body of revolution does.
   for (const auto& b : cfg.boundaries)
-    if (cfg.axisymmetric && b.axis == 0 && b.position == 0 && b.noSlip)
-      throw InputError("the axis r = 0 of an axisymmetric run is a roller (symmetry), not fixed",
-                       b.where);
+    if (cfg.axisymmetric && b.axis == 0 && b.position == 0 && b.type != BoundaryType::Roller)
+      throw InputError(
+          "the axis r = 0 of an axisymmetric run is a roller (symmetry), not fixed or a stonewall",
+          b.where);
   if (cfg.axisymmetric &&
       std::none_of(cfg.boundaries.begin(), cfg.boundaries.end(),
                    [](const BoundaryConfig& b) { return b.axis == 0 && b.position == 0; }))
-    cfg.boundaries.push_back({0, 0.0, false, r.where(dimNode)});
+    cfg.boundaries.push_back({0, 0.0, BoundaryType::Roller, 0.0, "", r.where(dimNode)});
+  for (const auto& bc : cfg.boundaries)
+    if (bc.type == BoundaryType::Stonewall)
+      for (const auto& b : cfg.bodies)
+        if (b.solver == "fdem")
+          throw InputError("a stonewall acts on SPH and FEM bodies; body '" + b.name +
+                               "' is solver fdem (use a roller or a fixed plane)",
+                           bc.where);
   // An FEM body's mesh is made and checked now (clipped by the planes above), so that `shatter
   // check` refuses what the run would.
   for (const auto& b : cfg.bodies)

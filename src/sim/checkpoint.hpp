@@ -13,7 +13,7 @@
 
 namespace shatter {
 
-inline constexpr std::int64_t kCheckpointFormat = 3;        // 3: a checksum on every dataset
+inline constexpr std::int64_t kCheckpointFormat = 4;  // 3: a checksum on every dataset; 4: walls
 inline constexpr const char* kCheckpointFile = "state.h5";  // in OUT/checkpoint/
 
 // Writes `path` atomically (the previous checkpoint stays until the new one is complete).

@@ -36,7 +36,10 @@ sph::Solver<Dim> buildSolver(const Config& cfg, const std::vector<int>& bodies,
   }
   std::vector<sph::MirrorPlane> planes;
   for (const auto& bc : cfg.boundaries) {
-    sph::MirrorPlane plane{bc.axis, bc.position, bc.noSlip, 1};
+    sph::MirrorPlane plane;
+    plane.axis = bc.axis, plane.position = bc.position, plane.noSlip = bc.noSlip();
+    plane.stonewall = bc.type == BoundaryType::Stonewall;
+    plane.velocity = bc.velocity, plane.name = bc.name;
     std::size_t above = 0;
     for (const auto& l : lattices)
       for (const auto& x : l.points) above += x[bc.axis] > bc.position;
@@ -44,6 +47,21 @@ sph::Solver<Dim> buildSolver(const Config& cfg, const std::vector<int>& bodies,
     // The axis of an axisymmetric run: material lies at r > 0 whatever the lattice holds.
     if (cfg.axisymmetric && bc.axis == 0 && bc.position == 0) plane.side = 1;
     planes.push_back(plane);
+  }
+  // A body that a plane cuts is filled again from the plane: its points then lie half a cell
+  // from it, and the clipped part holds the mass it should (a lattice row on the plane would be
+  // removed with its mass).
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const auto shape = toShape<Dim>(cfg.bodies[bodies[k]].shape);
+    Vec<Dim> lo = std::visit([](const auto& s) { return s.lower(); }, shape);
+    Vec<Dim> hi = std::visit([](const auto& s) { return s.upper(); }, shape);
+    bool cut = false;
+    for (const auto& pl : planes)
+      if (lo[pl.axis] < pl.position && pl.position < hi[pl.axis]) {
+        (pl.side > 0 ? lo : hi)[pl.axis] = pl.position;
+        cut = true;
+      }
+    if (cut) lattices[k] = fillLattice<Dim>(shape, cfg.bodies[bodies[k]].resolution, lo, hi);
   }
   auto onMaterialSide = [&](const Vec<Dim>& x, double spacing) {
     for (const auto& pl : planes)

@@ -123,6 +123,7 @@ nlohmann::ordered_json makeSummary(const Config& cfg, const Simulation<Dim>& sim
   for (const auto& [name, seconds] : sim.phaseSeconds()) j["phase_seconds"][name] = seconds;
   j["energy_initial"] = rs.initialEnergy;
   j["energy_final"] = energyNow;
+  for (const auto& [name, value] : t.columns()) j["energy_final_terms"][name] = value;
   j["relative_energy_error"] = std::abs(energyNow - rs.initialEnergy) / energyScale;
   j["relative_momentum_error"] = (t.momentum - rs.initialMomentum).norm() / momentumScale;
   j["peak_memory_bytes"] = peakMemoryBytes();

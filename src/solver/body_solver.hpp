@@ -10,6 +10,7 @@
 // publishes its fields, cells and points (solver/published.hpp), saves and restores its state
 // as named datasets (solver/archive.hpp), and reports its energy terms.
 #pragma once
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -26,31 +27,50 @@ namespace shatter {
 // A solver with hourglass control (FEM) reports the work done by its hourglass forces
 // (`hasHourglass`), one with erosion the internal energy of the elements it deleted
 // (`hasErosion`), and the energy history then has those columns too.
+// A solver whose bodies meet walls (fixed planes, stonewalls) reports the work the bodies did
+// on them (`hasBoundary`): minus the work the walls did on the bodies, so that the total stays
+// constant when the balance closes.
+// `parts` name parts of the internal energy by where they came from (SPH: plastic work, viscous
+// heating, artificial stress work); they are columns of the energy history after `internal` and
+// are not added to the total again.
 struct EnergyTerms {
   double kinetic = 0, internal = 0;
   double joint = 0, fracture = 0, contact = 0;
-  double hourglass = 0, eroded = 0;
+  double hourglass = 0, eroded = 0, boundary = 0;
   bool jointsAndContact = false, hasContact = false, hasHourglass = false, hasErosion = false;
+  bool hasBoundary = false;
+  std::vector<std::pair<std::string, double>> parts;
   Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
   double momentumScale = 0;  // sum of m |v|, the scale of a relative momentum error
   double total() const {
-    return kinetic + internal + joint + fracture + contact + hourglass + eroded;
+    return kinetic + internal + joint + fracture + contact + hourglass + eroded + boundary;
   }
   // The terms present, named as energy.csv's columns (without the unit), total last.
   std::vector<std::pair<std::string, double>> columns() const {
     std::vector<std::pair<std::string, double>> c{{"kinetic", kinetic}, {"internal", internal}};
+    c.insert(c.end(), parts.begin(), parts.end());
     if (jointsAndContact)
       c.insert(c.end(), {{"joint_elastic", joint}, {"joint_fracture", fracture}});
     if (jointsAndContact || hasContact) c.emplace_back("contact", contact);
     if (hasHourglass) c.emplace_back("hourglass", hourglass);
     if (hasErosion) c.emplace_back("eroded", eroded);
+    if (hasBoundary) c.emplace_back("boundary", boundary);
     c.emplace_back("total", total());
     return c;
   }
   EnergyTerms& operator+=(const EnergyTerms& o) {
     kinetic += o.kinetic, internal += o.internal, momentum += o.momentum;
     joint += o.joint, fracture += o.fracture, contact += o.contact, hourglass += o.hourglass;
-    eroded += o.eroded;
+    eroded += o.eroded, boundary += o.boundary;
+    hasBoundary = hasBoundary || o.hasBoundary;
+    for (const auto& [name, value] : o.parts) {
+      auto it =
+          std::find_if(parts.begin(), parts.end(), [&](const auto& q) { return q.first == name; });
+      if (it == parts.end())
+        parts.emplace_back(name, value);
+      else
+        it->second += value;
+    }
     jointsAndContact = jointsAndContact || o.jointsAndContact;
     hasContact = hasContact || o.hasContact;
     hasHourglass = hasHourglass || o.hasHourglass, hasErosion = hasErosion || o.hasErosion;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "sph/body.hpp"
 
+#include "geometry/axisymmetric.hpp"
+
 namespace shatter::sph {
 
 namespace {
@@ -79,6 +81,11 @@ void SphBodies<Dim>::save(ArchiveWriter& out) const {
   p.forEachRealField(
       [&](const char* name, const auto& f) { out.put("sph/" + std::string(name), f, n); });
   out.putScalar<std::int64_t>("sph/last_sort_step", solver_.lastSortStep());
+  out.putScalar("sph/build_time", solver_.buildTime());
+  const Budgets& b = solver_.budgets();
+  out.put("sph/budgets",
+          std::vector<double>{b.boundaryWork, b.boundaryPower, b.viscousWork, b.viscousPower,
+                              b.artificialWork, b.artificialPower, b.plasticWork});
 }
 
 template <int Dim>
@@ -106,7 +113,13 @@ void SphBodies<Dim>::restore(const ArchiveReader& in, double time, double dt, lo
       in.refuse("dataset 'sph/material' or 'sph/body' has an index out of range at particle " +
                 std::to_string(i));
   p.nReal = built;
-  solver_.restoreClock(time, dt, steps, in.getScalar<std::int64_t>("sph/last_sort_step"));
+  std::vector<double> v;
+  in.get("sph/budgets", v);
+  if (v.size() != 7)
+    in.refuse("dataset 'sph/budgets' holds " + std::to_string(v.size()) + " values, not 7");
+  const Budgets budgets{v[0], v[1], v[2], v[3], v[4], v[5], v[6]};
+  solver_.restoreClock(time, dt, steps, in.getScalar<std::int64_t>("sph/last_sort_step"),
+                       in.getScalar<double>("sph/build_time"), budgets);
 }
 
 template <int Dim>
@@ -115,7 +128,25 @@ EnergyTerms SphBodies<Dim>::energy() const {
   EnergyTerms e;
   e.kinetic = t.kinetic, e.internal = t.internal, e.momentum = t.momentum;
   e.momentumScale = t.momentumScale;
+  const double turn = solver_.options().axisymmetric ? kFullTurn : 1.0;
+  for (const auto& pl : solver_.planes()) e.hasBoundary = e.hasBoundary || pl.reportsForce();
+  e.boundary = -turn * solver_.boundaryWork();
+  const Budgets& b = solver_.budgets();
+  e.parts = {{"plastic_work", turn * b.plasticWork}, {"viscous_heating", turn * b.viscousWork}};
+  if (solver_.options().artificialStress > 0)
+    e.parts.emplace_back("artificial_stress_work", turn * b.artificialWork);
   return e;
+}
+
+template <int Dim>
+std::vector<std::pair<std::string, double>> SphBodies<Dim>::history() const {
+  // Full-body forces: per radian times 2 pi in an axisymmetric run; per metre in 2D.
+  const bool axi = solver_.options().axisymmetric;
+  const std::string unit = Dim == 3 || axi ? "N" : Dim == 2 ? "N_per_m" : "N_per_m2";
+  std::vector<std::pair<std::string, double>> h;
+  for (const auto& w : solver_.wallForces())
+    h.emplace_back(w.name + "_force_" + unit, (axi ? kFullTurn : 1.0) * w.normal);
+  return h;
 }
 
 template <int Dim>

@@ -28,6 +28,7 @@ class SphBodies final : public BodySolver<Dim> {
   void save(ArchiveWriter& out) const override;
   void restore(const ArchiveReader& in, double time, double dt, long steps) override;
   EnergyTerms energy() const override;
+  std::vector<std::pair<std::string, double>> history() const override;
   PhaseSeconds phaseSeconds() const override;
   std::size_t memoryBytes() const override { return solver_.memoryBytes(); }
 

@@ -55,6 +55,13 @@ Solver<Dim>::Solver(Options options, std::vector<Material> materials,
       planes_(std::move(planes)),
       bodyNames_(std::move(bodyNames)) {
   kernel_.type = options_.kernel;
+  wallSlot_.assign(planes_.size(), -1);
+  for (std::size_t k = 0; k < planes_.size(); ++k) {
+    if (planes_[k].reportsForce()) wallSlot_[k] = nWalls_++;
+    anyStonewall_ = anyStonewall_ || planes_[k].stonewall;
+  }
+  wallForceSum_.assign(static_cast<std::size_t>(nWalls_), Vec<Dim>::Zero());
+  placePlanes(0.0);
   if (options_.axisymmetric && Dim != 2)
     throw std::invalid_argument("axisymmetric geometry needs a 2D (r, z) solver");
 }
@@ -62,9 +69,50 @@ Solver<Dim>::Solver(Options options, std::vector<Material> materials,
 template <int Dim>
 void Solver<Dim>::resetBonding() {
   nBodies_ = static_cast<int>(bodyNames_.size());
-  bonded_.assign(static_cast<std::size_t>(nBodies_ * nBodies_), 0);
-  for (int b = 0; b < nBodies_; ++b) bonded_[b * nBodies_ + b] = 1;
-  anyContact_ = nBodies_ > 1;
+  bonded_.assign(static_cast<std::size_t>(4 * nBodies_ * nBodies_), 0);
+  for (int b = 0; b < nBodies_; ++b) bonded_[b * 2 * nBodies_ + b] = 1;
+  anyContact_ = nBodies_ > 1 || anyStonewall_;
+}
+
+template <int Dim>
+void Solver<Dim>::placePlanes(double time) {
+  planeAt_.resize(planes_.size());
+  for (std::size_t k = 0; k < planes_.size(); ++k)
+    planeAt_[k] = planes_[k].position + planes_[k].velocity * time;
+}
+
+template <int Dim>
+void Solver<Dim>::integrateBudgets(double dt) {
+  budgets_.boundaryWork += dt * budgets_.boundaryPower;
+  budgets_.viscousWork += dt * budgets_.viscousPower;
+  budgets_.artificialWork += dt * budgets_.artificialPower;
+}
+
+template <int Dim>
+std::vector<WallForce> Solver<Dim>::wallForces() const {
+  std::vector<WallForce> f;
+  for (std::size_t k = 0; k < planes_.size(); ++k)
+    if (wallSlot_[k] >= 0)
+      f.push_back(
+          {planes_[k].name, -planes_[k].side * wallForceSum_[wallSlot_[k]][planes_[k].axis]});
+  return f;
+}
+
+template <int Dim>
+void Solver<Dim>::reduceBudgets() {
+  // In particle order, one thread: the sums are the same on any number of threads.
+  Budgets& b = budgets_;
+  b.boundaryPower = b.viscousPower = b.artificialPower = 0;
+  for (auto& f : wallForceSum_) f.setZero();
+  const auto w = static_cast<std::size_t>(nWalls_);
+  for (std::size_t i = 0; i < p_.nReal; ++i) {
+    const Rates& r = rates_[i];
+    b.boundaryPower += p_.m[i] * r.boundary;
+    b.viscousPower += p_.m[i] * r.viscous;
+    b.artificialPower += p_.m[i] * r.artificial;
+    b.plasticWork += p_.m[i] * r.plastic;
+    for (std::size_t k = 0; k < w; ++k) wallForceSum_[k] -= p_.m[i] * wallForcePart_[i * w + k];
+  }
 }
 
 template <int Dim>
@@ -101,6 +149,7 @@ void Solver<Dim>::drift(double dt) {
     // then matches the kinetic one to O(dt^2) per step without drift (telescoping error).
     p_.vStar[i] = p_.v[i] + 0.5 * dt * p_.a[i];
   }
+  integrateBudgets(0.5 * dt);
   times_.integration += since(t0);
 }
 
@@ -113,6 +162,7 @@ void Solver<Dim>::kick(double time, double dt) {
     p_.v[i] += 0.5 * dt * p_.a[i];
     p_.state[i].e += 0.5 * dt * p_.de[i];
   }
+  integrateBudgets(0.5 * dt);
   time_ = time;
   ++steps_;
   checkState();
@@ -152,10 +202,10 @@ void Solver<Dim>::buildGhosts() {
       const Vec<Dim> xi = i < p_.nReal ? p_.x[i] : ghostX[i - p_.nReal];
       std::size_t root = i;
       while (root >= p_.nReal) root = ghostSource_[root - p_.nReal];
-      const double dist = (xi[plane.axis] - plane.position) * plane.side;
+      const double dist = (xi[plane.axis] - planeAt_[k]) * plane.side;
       if (dist < 0 || dist >= Kernel<Dim>::kSupport * kSearchSkin * p_.h[root]) continue;
       Vec<Dim> xg = xi;
-      xg[plane.axis] = 2.0 * plane.position - xi[plane.axis];
+      xg[plane.axis] = 2.0 * planeAt_[k] - xi[plane.axis];
       ghostX.push_back(xg);
       ghostSource_.push_back(static_cast<std::uint32_t>(i));
       ghostPlane_.push_back(static_cast<std::int8_t>(k));
@@ -180,6 +230,8 @@ void Solver<Dim>::refreshGhosts() {
     p_.m[i] = p_.m[src], p_.material[i] = p_.material[src], p_.body[i] = p_.body[src];
     p_.state[i] = p_.state[src];
     p_.state[i].S = reflect(p_.state[src].S, planes_[ghostPlane_[g]].axis);
+    // A stonewall's images are another body (in contact with every body).
+    if (planes_[ghostPlane_[g]].stonewall && p_.body[i] < nBodies_) p_.body[i] += nBodies_;
   }
 }
 
@@ -195,12 +247,19 @@ bool Solver<Dim>::needsRebuild() const {
     hMin = std::min(hMin, p_.hBuild[i]);
   }
   // Half the skin for motion (two particles closing), half for growth of h.
+  // A moving wall's images move twice as far as the wall.
+  double wallMove = 0;
+  for (std::size_t k = 0; k < planes_.size(); ++k)
+    wallMove = std::max(
+        wallMove, std::abs(planes_[k].velocity * buildTime_ + planes_[k].position - planeAt_[k]));
   const double margin = 0.5 * (kSearchSkin - 1.0);
-  return 2.0 * std::sqrt(move2) > margin * Kernel<Dim>::kSupport * hMin || growth > 1.0 + margin;
+  return 2.0 * (std::sqrt(move2) + wallMove) > margin * Kernel<Dim>::kSupport * hMin ||
+         growth > 1.0 + margin;
 }
 
 template <int Dim>
-void Solver<Dim>::rebuildNeighbours() {
+void Solver<Dim>::rebuildNeighbours(double time) {
+  buildTime_ = time;
   if (options_.sortEvery > 0 && (lastSort_ < 0 || steps_ - lastSort_ >= options_.sortEvery)) {
     sortParticles();
     lastSort_ = steps_;
@@ -220,8 +279,11 @@ void Solver<Dim>::buildLists() {
 }
 
 template <int Dim>
-void Solver<Dim>::restoreClock(double time, double dt, long steps, long lastSort) {
+void Solver<Dim>::restoreClock(double time, double dt, long steps, long lastSort, double buildTime,
+                               const Budgets& budgets) {
   time_ = time, dt_ = dtReference_ = dt, steps_ = steps, lastSort_ = lastSort;
+  buildTime_ = buildTime, budgets_ = budgets;
+  placePlanes(buildTime);
   p_.gradV.assign(p_.nReal, Mat<Dim>::Zero());
   p_.muMax.assign(p_.nReal, 0.0);
   // The lists depend only on the build positions and smoothing lengths: rebuild them from those.
@@ -232,6 +294,7 @@ void Solver<Dim>::restoreClock(double time, double dt, long steps, long lastSort
   buildLists();
   std::copy(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(p_.nReal), p_.x.begin());
   std::copy(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(p_.nReal), p_.h.begin());
+  placePlanes(time);
   moveGhosts();
   refreshGhosts();
 }
@@ -242,13 +305,15 @@ void Solver<Dim>::moveGhosts() {
     const std::size_t i = p_.nReal + g, src = ghostSource_[g];
     const auto& plane = planes_[ghostPlane_[g]];
     p_.x[i] = p_.x[src];
-    p_.x[i][plane.axis] = 2.0 * plane.position - p_.x[src][plane.axis];
+    const double at = planeAt_[ghostPlane_[g]];
+    p_.x[i][plane.axis] = 2.0 * at - p_.x[src][plane.axis];
     p_.v[i] = p_.v[src], p_.vStar[i] = p_.vStar[src];
     if (plane.noSlip) {
       p_.v[i] = -p_.v[i], p_.vStar[i] = -p_.vStar[i];
     } else {
-      p_.v[i][plane.axis] = -p_.v[i][plane.axis];
-      p_.vStar[i][plane.axis] = -p_.vStar[i][plane.axis];
+      // The image's normal velocity is the source's reflected in the wall's frame.
+      p_.v[i][plane.axis] = 2.0 * plane.velocity - p_.v[i][plane.axis];
+      p_.vStar[i][plane.axis] = 2.0 * plane.velocity - p_.vStar[i][plane.axis];
     }
   }
 }
@@ -256,8 +321,9 @@ void Solver<Dim>::moveGhosts() {
 template <int Dim>
 void Solver<Dim>::evaluate(double time, double dt) {
   auto t0 = Clock::now();
+  placePlanes(time);
   if (needsRebuild())
-    rebuildNeighbours();
+    rebuildNeighbours(time);
   else
     moveGhosts();
   times_.neighbours += since(t0);
@@ -325,10 +391,16 @@ void Solver<Dim>::gradientLoop() {
       }
       // A contact pair deforms the particle while it closes or carries compression; bodies that
       // separate without compression between them do not stretch each other.
+      // A stonewall image, likewise, while the normal stress across the wall is not compressive.
       if (anyContactPair && !bonded(p_.body[i], p_.body[j]) && (p_.v[i] - p_.v[j]).dot(xij) >= 0) {
         const Mat<Dim> sum =
             (p_.state[i].sigma() + p_.state[j].sigma()).template topLeftCorner<Dim, Dim>();
-        if (xij.dot(sum * xij) >= 0) continue;
+        if (wallImageOf(p_.body[i], p_.body[j])) {
+          const int axis = planes_[ghostPlane_[j - p_.nReal]].axis;
+          if (sum(axis, axis) >= 0) continue;
+        } else if (xij.dot(sum * xij) >= 0) {
+          continue;
+        }
       }
       const double r2 = xij.squaredNorm();
       const double hij = 0.5 * (p_.h[i] + p_.h[j]);
@@ -367,6 +439,7 @@ void Solver<Dim>::updateMaterials(double time, double dt) {
   const auto n = static_cast<std::int64_t>(p_.nReal);
   const double invDim = 1.0 / Dim;
   const bool axi = options_.axisymmetric;
+  rates_.resize(p_.nReal);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const Mat<Dim>& L = p_.gradV[i];
@@ -393,8 +466,11 @@ void Solver<Dim>::updateMaterials(double time, double dt) {
     k.h = p_.h[i] / options_.hFactor;
     k.time = time;
     const Material& mat = materials_[p_.material[i]];
+    const double epsBefore = p_.state[i].eps_p;
     mat.update(k, p_.state[i]);
     p_.cs[i] = mat.soundSpeed(p_.rho[i], p_.state[i]);
+    const double dEps = p_.state[i].eps_p - epsBefore;
+    rates_[i].plastic = dEps > 0 ? vonMises(p_.state[i].S) * dEps / p_.rho[i] : 0.0;
   }
 }
 
@@ -455,10 +531,13 @@ void Solver<Dim>::forces() {
           eig.eigenvectors() * negative.asDiagonal() * eig.eigenvectors().transpose();
     }
   }
+  rates_.resize(p_.nReal);
+  wallForcePart_.resize(p_.nReal * static_cast<std::size_t>(nWalls_));
   if (options_.axisymmetric)
     pairForces<true>();
   else
     pairForces<false>();
+  reduceBudgets();
 }
 
 template <int Dim>
@@ -473,10 +552,14 @@ void Solver<Dim>::pairForces() {
   // normalisation cancels and W(spacing, h) is the same shape value for every pair.
   const double invShapeAtSpacing = 1.0 / kernel_.shape(1.0 / options_.hFactor);
   const bool squareSquare = nExp == 4.0;
+  const auto nReal = static_cast<std::uint32_t>(p_.nReal);
+  const auto nWalls = static_cast<std::size_t>(nWalls_);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     Vec<Dim> acc = Vec<Dim>::Zero();
-    double dedt = 0.0, muMax = 0.0;
+    double dedt = 0.0, muMax = 0.0, boundaryPower = 0.0, viscous = 0.0, artificial = 0.0;
+    Vec<Dim>* wallForce = nWalls ? &wallForcePart_[static_cast<std::size_t>(i) * nWalls] : nullptr;
+    for (std::size_t w = 0; w < nWalls; ++w) wallForce[w].setZero();
     for (std::size_t k = nl_.offset[i]; k < nl_.offset[i + 1]; ++k) {
       const std::uint32_t j = nl_.index[k];
       const Vec<Dim> xij = p_.x[i] - p_.x[j];
@@ -489,26 +572,47 @@ void Solver<Dim>::pairForces() {
       const Vec<Dim> vij = p_.vStar[i] - p_.vStar[j];
       Mat<Dim> A = sigmaRho2_[i] + sigmaRho2_[j];
       const bool contact = anyContactPair && !bonded(p_.body[i], p_.body[j]);
+      // A particle and the stonewall image of its own body (or of one bonded to it) meet with
+      // their whole stress, as across a symmetry plane, while the pair pushes (below).
+      const bool wallPair = contact && wallImageOf(p_.body[i], p_.body[j]);
       // Bodies in contact exchange only the compressive part of their stress: no tension.
-      if (contact) A = compressiveRho2_[i] + compressiveRho2_[j];
+      if (contact && !wallPair) A = compressiveRho2_[i] + compressiveRho2_[j];
       const double vx = vij.dot(xij);
+      double visc = 0.0;
       if (vx < 0) {
         const double mu = hij * vx / (r2 + 0.01 * hij * hij);
         const double cbar = 0.5 * (p_.cs[i] + p_.cs[j]);
         const double rhobar = 0.5 * (p_.rho[i] + p_.rho[j]);
         double viscosityScale = rhobar;
         if constexpr (Axi) viscosityScale *= 0.5 * (hoopR_[i] + hoopR_[j]);
-        A.diagonal().array() -= (-alpha * cbar * mu + beta * mu * mu) / viscosityScale;
+        visc = (-alpha * cbar * mu + beta * mu * mu) / viscosityScale;
+        A.diagonal().array() -= visc;
         muMax = std::max(muMax, -mu);
       }
-      if (useR && !contact) {
+      Vec<Dim> artificialForce = Vec<Dim>::Zero();  // the artificial stress's part of A grad W
+      if (useR && (!contact || wallPair)) {
         const double f = kernel_.shape(r * invH) * invShapeAtSpacing;
         const double f2 = f * f;
-        A += (squareSquare ? f2 * f2 : std::pow(f, nExp)) * (p_.R[i] + p_.R[j]);
+        const Mat<Dim> As = (squareSquare ? f2 * f2 : std::pow(f, nExp)) * (p_.R[i] + p_.R[j]);
+        A += As;
+        artificialForce = As * gradW;
+      }
+      // A wall pushes and never pulls: a pair whose normal stress across the wall is tensile
+      // is left out (the image's normal stress is its source's).
+      if (wallPair) {
+        const int axis = planes_[ghostPlane_[j - nReal]].axis;
+        if (A(axis, axis) >= 0) continue;
       }
       const Vec<Dim> Ag = A * gradW;
       acc += p_.m[j] * Ag;
       dedt -= 0.5 * p_.m[j] * vij.dot(Ag);
+      viscous += 0.5 * p_.m[j] * visc * vij.dot(gradW);
+      artificial -= 0.5 * p_.m[j] * vij.dot(artificialForce);
+      if (j >= nReal) {  // an image: work and force of the boundary
+        boundaryPower += 0.5 * p_.m[j] * (p_.vStar[i] + p_.vStar[j]).dot(Ag);
+        const int slot = wallSlot_[ghostPlane_[j - nReal]];
+        if (slot >= 0) wallForce[slot] += p_.m[j] * Ag;
+      }
     }
     if constexpr (Axi) {
       // Hoop force and work: r rho a_r gets -sigma_thth (see solver.hpp).
@@ -519,6 +623,8 @@ void Solver<Dim>::pairForces() {
     p_.a[i] = acc;
     p_.de[i] = dedt;
     p_.muMax[i] = muMax;
+    rates_[i].boundary = boundaryPower, rates_[i].viscous = viscous;
+    rates_[i].artificial = artificial;
   }
 }
 
@@ -589,7 +695,7 @@ std::size_t Solver<Dim>::memoryBytes() const {
   add(nl_.offset), add(nl_.index), add(radius_), add(sigmaRho2_), add(compressiveRho2_);
   add(hoopR_), add(hoopStress_), add(kappa_);
   bytes += cells_.memoryBytes();
-  add(ghostSource_), add(ghostPlane_);
+  add(ghostSource_), add(ghostPlane_), add(rates_), add(wallForcePart_);
   return bytes;
 }
 

@@ -55,13 +55,50 @@ struct Options {
   bool axisymmetric = false;              // Dim = 2 only: (r, z) meridian plane, masses per radian
 };
 
-// A symmetry plane x[axis] = position, modelled by mirror particles. A roller reflects the
-// normal velocity (free slip); a fixed wall reflects the whole velocity (no slip).
+// A plane x[axis] = position (+ velocity t), modelled by mirror particles. A roller reflects
+// the normal velocity (free slip): the plane of symmetry of a symmetric problem, which holds
+// energy to round-off. A fixed plane reflects the whole velocity (no slip): a clamped support
+// that carries tension and shear; its images are no symmetric counterpart of the material, so
+// the pair forces across it do net work, reported as the boundary work (see below).
+// A stonewall is a rigid wall: its images are the material's mirror images across the moving
+// plane, met in the solver's body-to-body contact (compressive stress only, no tension). It
+// pushes and never pulls; standing still and frictionless it is the plane of symmetry of two
+// equal bodies colliding, so it holds energy as the contact between them does, and a moving
+// wall does the work F . V on the material.
 struct MirrorPlane {
   int axis = 0;
-  double position = 0;
+  double position = 0;  // at t = 0, m
   bool noSlip = false;
   int side = 1;  // +1: material lies at x[axis] > position
+  bool stonewall = false;
+  double velocity = 0;  // a stonewall's velocity along the axis, m/s
+  std::string name;     // a stonewall's or fixed plane's name, for its force
+  bool reportsForce() const { return stonewall || noSlip; }
+};
+
+// The force of the material on a wall, along its normal (positive when the material presses on
+// it; per radian in an axisymmetric run, per metre in 2D).
+struct WallForce {
+  std::string name;
+  double normal = 0;
+};
+
+// Where the work goes (J; per radian in an axisymmetric run, per metre in 2D), integrated over
+// the run by the rule that integrates the internal energy. Each pair's share of de_i/dt,
+// -1/2 m_j v_ij . A grad W, splits by the parts of A: the stress, the artificial viscosity (its
+// heating) and the artificial stress (its work). The plastic work is sigma_eq d eps_p / rho per
+// particle and step (exact for a radial return onto the yield surface), a part of the stress
+// work; the rest of the stress work is stored elastically or, with damage, released by softening.
+// The boundary work is the work done on the particles by the boundary planes' images: each pair
+// with an image adds 1/2 m_i m_g (v_i + v_g) . A grad W to the particle's kinetic plus internal
+// energy, which the image (not a particle) does not pay back. Over a roller it sums to zero pair
+// by pair; over a stonewall it is the work of the moving wall; over a fixed plane it is the
+// energy the no-slip images inject.
+struct Budgets {
+  double boundaryWork = 0, boundaryPower = 0;
+  double viscousWork = 0, viscousPower = 0;
+  double artificialWork = 0, artificialPower = 0;
+  double plasticWork = 0;
 };
 
 // Seconds spent in each phase of the step, summed over the run.
@@ -89,14 +126,22 @@ class Solver {
   const Options& options() const { return options_; }
   const Kernel<Dim>& kernel() const { return kernel_; }
   const NeighbourList& neighbours() const { return nl_; }
+  const std::vector<MirrorPlane>& planes() const { return planes_; }
+  std::vector<WallForce> wallForces() const;
+  const Budgets& budgets() const { return budgets_; }
+  double boundaryWork() const { return budgets_.boundaryWork; }
+  double buildTime() const { return buildTime_; }
 
   // Bodies interact as one continuum only where bonded (a glued window); all other pairs of
   // bodies meet in frictionless contact: they exchange compressive normal stress and no tension.
   // Default: every body bonded only to itself.
   void setBonded(int body1, int body2) {
     if (bonded_.empty()) resetBonding();
-    bonded_[body1 * nBodies_ + body2] = bonded_[body2 * nBodies_ + body1] = 1;
-    anyContact_ = std::find(bonded_.begin(), bonded_.end(), 0) != bonded_.end();
+    const int stride = 2 * nBodies_;
+    bonded_[body1 * stride + body2] = bonded_[body2 * stride + body1] = 1;
+    anyContact_ = anyStonewall_;
+    for (int a = 0; a < nBodies_; ++a)
+      for (int b = 0; b < nBodies_; ++b) anyContact_ = anyContact_ || !bonded_[a * stride + b];
   }
 
   // Evaluates the rates at the initial state and the first time step.
@@ -117,7 +162,8 @@ class Solver {
   long lastSortStep() const { return lastSort_; }
   // Restores the clock after reading a checkpoint (rates are part of the particle data) and
   // rebuilds the neighbour lists exactly as they were built from the stored build positions.
-  void restoreClock(double time, double dt, long steps, long lastSort);
+  void restoreClock(double time, double dt, long steps, long lastSort, double buildTime,
+                    const Budgets& budgets);
   // Shortens the next step, e.g. to land on the end time.
   void limitStep(double maxDt) { dt_ = std::min(dt_, maxDt); }
   Totals totals() const;
@@ -127,12 +173,17 @@ class Solver {
 
  private:
   void resetBonding();
-  bool bonded(int b1, int b2) const { return bonded_[b1 * nBodies_ + b2] != 0; }
+  bool bonded(int b1, int b2) const { return bonded_[b1 * 2 * nBodies_ + b2] != 0; }
+  // Whether body b2 is the stonewall image of b1 or of a body bonded to it.
+  bool wallImageOf(int b1, int b2) const { return b2 >= nBodies_ && bonded(b1, b2 - nBodies_); }
   bool anyContact() const { return anyContact_; }
   void sortParticles();
   bool needsRebuild() const;
-  void rebuildNeighbours();
-  void buildLists();  // ghosts and neighbour lists from the current positions
+  void rebuildNeighbours(double time);
+  void placePlanes(double time);
+  void reduceBudgets();
+  void integrateBudgets(double dt);  // the work of the powers over dt
+  void buildLists();                 // ghosts and neighbour lists from the current positions
   void buildGhosts();
   void moveGhosts();
   void refreshGhosts();
@@ -156,12 +207,27 @@ class Solver {
   Particles<Dim> p_;
   std::vector<std::uint32_t> ghostSource_;
   std::vector<std::int8_t> ghostPlane_;
+  std::vector<double> planeAt_;  // each plane's position now, m
+  std::vector<int> wallSlot_;    // per plane: its slot among the walls that report force, or -1
+  int nWalls_ = 0;
+  bool anyStonewall_ = false;
+  std::vector<Vec<Dim>> wallForcePart_;  // nReal x nWalls_: force of the images on each particle
+  // Per real particle / m_i: the power of its image pairs, its viscous heating, its artificial
+  // stress work; and its plastic work in the last step.
+  struct Rates {
+    double boundary = 0, viscous = 0, artificial = 0, plastic = 0;
+  };
+  std::vector<Rates> rates_;
+  std::vector<Vec<Dim>> wallForceSum_;  // per wall: the force of the material on it
+  Budgets budgets_;
+  double buildTime_ = 0;  // time of the last neighbour build (the planes' positions then)
   std::vector<double> radius_;
-  std::vector<double> volume_;        // m / rho per particle (axisymmetric: m / (rho r), area)
-  std::vector<double> hoopR_;         // axisymmetric: hoopRadius of each particle, m
-  std::vector<double> hoopStress_;    // axisymmetric: sigma_thth / (rho r) per real particle
-  std::vector<double> kappa_;         // axisymmetric: kappa_i per real particle (see above)
-  std::vector<std::uint8_t> bonded_;  // nBodies_ x nBodies_
+  std::vector<double> volume_;      // m / rho per particle (axisymmetric: m / (rho r), area)
+  std::vector<double> hoopR_;       // axisymmetric: hoopRadius of each particle, m
+  std::vector<double> hoopStress_;  // axisymmetric: sigma_thth / (rho r) per real particle
+  std::vector<double> kappa_;       // axisymmetric: kappa_i per real particle (see above)
+  // (2 nBodies_)^2: bodies nBodies_.. are the stonewall images of bodies 0.., bonded to nothing.
+  std::vector<std::uint8_t> bonded_;
   int nBodies_ = 0;
   bool anyContact_ = false;                // some pair of bodies meets in contact
   std::vector<Mat<Dim>> sigmaRho2_;        // sigma / rho^2 per particle (forces)

@@ -8,6 +8,7 @@ shatter=$1
 root=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+. "$root/tests/cli/kill_and_resume.sh"
 deck="$tmp/fdem.yaml"
 sed -e 's/^end_time: 18 us/end_time: 8 us/' -e 's/resolution: 0.2 mm/resolution: 0.4 mm/' \
     -e 's/^output: .*/output: {every: 2 us}\ncheckpoint: {every_steps: 400}/' \
@@ -22,20 +23,7 @@ done
 grep -q '"broken_joints"' "$tmp/two/summary.json" || { echo "FAIL: no crack count in summary.json"; exit 1; }
 echo "ok: 1 and 2 threads are bitwise equal"
 
-"$shatter" run "$deck" --out "$tmp/killed" --threads 2 --no-plots 2> "$tmp/killed.log" &
-pid=$!
-for _ in $(seq 1 600); do
-  [ -f "$tmp/killed/checkpoint/state.h5" ] && { sleep 1; break; }
-  sleep 0.05
-done
-kill -KILL $pid 2>/dev/null
-wait $pid 2>/dev/null
-if [ -f "$tmp/killed/final_state.h5" ]; then
-  echo "FAIL: the run finished before it could be killed; lengthen the deck"; exit 1
-fi
-[ -f "$tmp/killed/checkpoint/state.h5" ] || { echo "FAIL: no checkpoint was written"; cat "$tmp/killed.log"; exit 1; }
-"$shatter" run "$deck" --resume "$tmp/killed" --threads 2 --no-plots 2> "$tmp/resume.log" || { cat "$tmp/resume.log"; exit 1; }
-grep "resumed at" "$tmp/resume.log"
+kill_and_resume "$shatter" "$deck" "$tmp/killed" 2 1
 for f in final_state.h5 gauges/visar.csv; do
   cmp "$tmp/two/$f" "$tmp/killed/$f" || { echo "FAIL: resumed $f differs"; exit 1; }
 done

@@ -9,6 +9,7 @@ shatter=$1
 root=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+. "$root/tests/cli/kill_and_resume.sh"
 deck="$tmp/fem.yaml"
 sed -e 's/^end_time: 80 us/end_time: 20 us/' \
     -e 's/^output: .*/output: {every: 10 us}\ncheckpoint: {every_steps: 200}/' \
@@ -24,20 +25,7 @@ grep -q '"hourglass_energy_J"' "$tmp/two/summary.json" || { echo "FAIL: no hourg
 head -1 "$tmp/two/energy.csv" | grep -q 'contact_J,hourglass_J' || { echo "FAIL: energy.csv lacks the contact and hourglass columns"; exit 1; }
 echo "ok: 1 and 2 threads are bitwise equal"
 
-"$shatter" run "$deck" --out "$tmp/killed" --threads 1 --no-plots 2> "$tmp/killed.log" &
-pid=$!
-for _ in $(seq 1 600); do
-  [ -f "$tmp/killed/checkpoint/state.h5" ] && { sleep 0.3; break; }
-  sleep 0.02
-done
-kill -KILL $pid 2>/dev/null
-wait $pid 2>/dev/null
-if [ -f "$tmp/killed/final_state.h5" ]; then
-  echo "FAIL: the run finished before it could be killed; lengthen the deck"; exit 1
-fi
-[ -f "$tmp/killed/checkpoint/state.h5" ] || { echo "FAIL: no checkpoint was written"; cat "$tmp/killed.log"; exit 1; }
-"$shatter" run "$deck" --resume "$tmp/killed" --threads 2 --no-plots 2> "$tmp/resume.log" || { cat "$tmp/resume.log"; exit 1; }
-grep "resumed at" "$tmp/resume.log"
+kill_and_resume "$shatter" "$deck" "$tmp/killed" 1 0.3
 for f in final_state.h5 gauges/tail.csv energy.csv; do
   cmp "$tmp/two/$f" "$tmp/killed/$f" || { echo "FAIL: resumed $f differs"; exit 1; }
 done

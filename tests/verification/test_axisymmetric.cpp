@@ -240,19 +240,22 @@ std::string taylorDeck(const std::string& file, const std::string& resolution) {
   return deck;
 }
 
-// Final length (highest particle centre + half a spacing) and foot diameter (twice the largest
-// distance from the axis of an intact particle centre (damage < 0.99) in the bottom 1.5
-// spacings, + one spacing; failed particles that fly off are no part of the foot) of a Taylor
-// bar whose axis is the last coordinate, m.
+// Final length (highest minus lowest particle centre + one spacing: a bar that rebounds from a
+// stonewall is measured, not its height above the wall) and foot diameter (twice the largest
+// distance from the axis of an intact particle centre (damage < 0.99) within one spacing of the
+// lowest, + one spacing; failed particles that fly off are no part of the foot) of a Taylor bar
+// whose axis is the last coordinate, m.
 template <int Dim>
 std::pair<double, double> taylorShape(const sph::Particles<Dim>& p, double dx) {
-  double top = 0, radius = 0;
+  double top = -1e30, bottom = 1e30, radius = 0;
   for (std::size_t i = 0; i < p.nReal; ++i) {
     top = std::max(top, p.x[i][Dim - 1]);
-    if (p.x[i][Dim - 1] < 1.5 * dx && p.state[i].damage < 0.99)
-      radius = std::max(radius, p.x[i].template head<Dim - 1>().norm());
+    bottom = std::min(bottom, p.x[i][Dim - 1]);
   }
-  return {top + 0.5 * dx, 2 * radius + dx};
+  for (std::size_t i = 0; i < p.nReal; ++i)
+    if (p.x[i][Dim - 1] < bottom + dx && p.state[i].damage < 0.99)
+      radius = std::max(radius, p.x[i].template head<Dim - 1>().norm());
+  return {top - bottom + dx, 2 * radius + dx};
 }
 
 }  // namespace
@@ -260,7 +263,7 @@ std::pair<double, double> taylorShape(const sph::Particles<Dim>& p, double dx) {
 // The comparison behind the regression below: the axisymmetric example and the 3D quarter model
 // (examples/taylor-bar-copper-3d-quarter.yaml) at the same 0.5 mm spacing, against the issue's
 // 3 % target. Disabled: the 3D run takes a minute or two, and the target is not met yet (at
-// 80 us: length +6.0 %, foot diameter -21.6 %). Run it with
+// 80 us, both on a stonewall: length +10.2 %, foot diameter -24.7 %). Run it with
 //   shatter_tests --gtest_also_run_disabled_tests --gtest_filter='*TaylorBarAgainst3dQuarter*'
 TEST(Axisymmetric, DISABLED_TaylorBarAgainst3dQuarterModel) {
   const double dx = 0.5e-3;
@@ -292,18 +295,18 @@ TEST(Axisymmetric, DISABLED_TaylorBarAgainst3dQuarterModel) {
 
 // The axisymmetric Taylor bar at 0.5 mm (about 10 s on 1 core) runs stably and shortens by plastic
 // flow; its length and foot are printed beside the 3D quarter model's at the same spacing
-// (17.728 mm, 13.783 mm, from the disabled test above). The 3 % agreement is not met
-// yet (+6 % in length, -22 % in foot diameter), so no tolerance is claimed here.
+// (17.092 mm, 15.009 mm, from the disabled test above). The 3 % agreement is not met
+// yet (+10 % in length, -25 % in foot diameter), so no tolerance is claimed here.
 TEST(Axisymmetric, TaylorBarShortensByPlasticFlow) {
-  const double dx = 0.5e-3, quarterLength = 17.728e-3;
+  const double dx = 0.5e-3, quarterLength = 17.092e-3;
   auto axi = buildSolver<2>(
       test::deckFromText(taylorDeck("taylor-bar-copper-axisymmetric.yaml", "0.5 mm")));
   axi.initialise();
   test::advanceTo(axi, 80e-6);
   const auto [length, foot] = taylorShape(axi.particles(), dx);
   std::printf(
-      "axisymmetric Taylor bar at 0.5 mm: L = %.3f mm (3D quarter 17.728 mm, %+.2f %%), foot "
-      "%.3f mm (3D quarter 13.783 mm)\n",
+      "axisymmetric Taylor bar at 0.5 mm: L = %.3f mm (3D quarter 17.092 mm, %+.2f %%), foot "
+      "%.3f mm (3D quarter 15.009 mm)\n",
       length * 1e3, 100 * (length / quarterLength - 1), foot * 1e3);
   EXPECT_LT(length, 25.4e-3 - 3e-3);  // shortened by plastic flow, more than 3 mm
   EXPECT_GT(foot, 7.6e-3);            // the impact face has spread beyond the bar's diameter

@@ -18,6 +18,7 @@ end_time: 1 ms
 sph: {artificial_stress: 0.3, xsph: 0.3, gradient_correction: true, sort_every: 20}
 boundaries:
   - {type: roller, plane: x = -6 mm}
+  - {type: stonewall, plane: z = -4 mm, velocity: 20 m/s}
 bodies:
   ball:
     material: copper-mie-gruneisen
@@ -60,6 +61,8 @@ TEST(Determinism, OneAndTwoThreadsGiveTheSameBits) {
   EXPECT_TRUE(sameBits(a.rho, b.rho, n));
   EXPECT_TRUE(sameBits(a.state, b.state, n));
   EXPECT_EQ(one.dt(), two.dt());
+  EXPECT_EQ(one.boundaryWork(), two.boundaryWork());  // the moving wall's work
+  EXPECT_NE(one.boundaryWork(), 0.0);
   // The run did something: the ball has slowed and the plate moves.
   double vmax = 0;
   for (std::size_t i = 0; i < n; ++i)

@@ -1,0 +1,11 @@
+# expect: 11:44 only a stonewall moves
+problem: bad-roller-velocity
+dimension: 1
+end_time: 1 us
+bodies:
+  rod:
+    material: copper-ofhc-johnson-cook
+    resolution: 0.1 mm
+    box: {min: [0], max: [5 mm]}
+boundaries:
+  - {type: roller, plane: x = 0, velocity: 10 m/s}
