@@ -2,9 +2,10 @@
 # 3D: a quarter of the 7.6 mm diameter, 25.4 mm long cylinder at 190 m/s, with symmetry planes
 # x = 0 and y = 0. The wall z = 0 is a stonewall: it pushes and never pulls, so the bar can
 # rebound, and its force (on the quarter model: a quarter of the whole bar's) is the history's
-# sph_anvil_force_N, plotted in plots/sph_anvil_force.png. Energy holds to 4e-5. The reference
-# for examples/taylor-bar-copper-axisymmetric.yaml at the same spacing (final length, foot
-# diameter): 17.1 mm and 15.0 mm at 80 us. About 25 s on 2 cores at 0.5 mm:
+# sph_anvil_force_N, plotted in plots/sph_anvil_force.png. Balsara's shear limiter keeps the
+# artificial viscosity out of the plastic flow (README, the energy audit). Energy holds to 3e-5.
+# Final length 17.2 mm, foot diameter 15.6 mm at 80 us (hex8 FEM: 17.3 mm, 13.6 mm). About 30 s
+# on 2 cores at 0.5 mm:
 #   build/shatter run examples/taylor-bar-copper-3d-quarter.yaml
 problem: taylor-bar-copper-3d-quarter
 dimension: 3
@@ -22,4 +23,4 @@ boundaries:
 gauges:
   tail: {type: velocity, body: bar, at: [0.1 mm, 0.1 mm, 25.3 mm]}
 output: {every: 10 us, fields: [velocity, pressure, plastic_strain, damage, stress]}
-sph: {artificial_stress: 0.3}
+sph: {artificial_stress: 0.3, shear_limiter: balsara}

@@ -90,7 +90,7 @@ void checkRadius(const YamlReader& r, const YAML::Node& body, const ShapeSpec& s
 
 void readSph(const YamlReader& r, const YAML::Node& n, sph::Options& o) {
   r.allowKeys(n,
-              {"kernel", "h_factor", "alpha", "beta", "artificial_stress",
+              {"kernel", "h_factor", "alpha", "beta", "shear_limiter", "artificial_stress",
                "artificial_stress_exponent", "xsph", "gradient_correction", "cfl", "sort_every"},
               "sph");
   if (n["kernel"]) {
@@ -105,6 +105,15 @@ void readSph(const YamlReader& r, const YAML::Node& n, sph::Options& o) {
   o.hFactor = r.quantity(n, "h_factor", dim::none, Range{0.8, 3.0}, o.hFactor);
   o.alpha = r.quantity(n, "alpha", dim::none, Range{0.0, 10.0}, o.alpha);
   o.beta = r.quantity(n, "beta", dim::none, Range{0.0, 20.0}, o.beta);
+  if (n["shear_limiter"]) {
+    const std::string l = r.text(n["shear_limiter"], "shear_limiter");
+    if (l == "balsara")
+      o.shearLimiter = true;
+    else if (l == "none")
+      o.shearLimiter = false;
+    else
+      r.fail(n["shear_limiter"], "unknown shear limiter '" + l + "' (known: none, balsara)");
+  }
   o.artificialStress =
       r.quantity(n, "artificial_stress", dim::none, Range{0.0, 1.0}, o.artificialStress);
   o.artificialStressExponent = r.quantity(n, "artificial_stress_exponent", dim::none,

@@ -533,11 +533,34 @@ void Solver<Dim>::forces() {
   }
   rates_.resize(p_.nReal);
   wallForcePart_.resize(p_.nReal * static_cast<std::size_t>(nWalls_));
+  if (options_.shearLimiter) shearLimiters();
   if (options_.axisymmetric)
     pairForces<true>();
   else
     pairForces<false>();
   reduceBudgets();
+}
+
+template <int Dim>
+void Solver<Dim>::shearLimiters() {
+  limiter_.resize(p_.size());
+  const auto n = static_cast<std::int64_t>(p_.nReal);
+  const bool axi = options_.axisymmetric;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Mat<Dim>& L = p_.gradV[i];
+    double div = L.trace();
+    if (axi) div += kappa_[i] * p_.v[i][0] / signedRadius(p_.x[i][0], hoopR_[i]);  // hoop rate
+    double curl = 0;
+    if constexpr (Dim == 2) curl = std::abs(L(1, 0) - L(0, 1));
+    if constexpr (Dim == 3)
+      curl = Vec<3>(L(2, 1) - L(1, 2), L(0, 2) - L(2, 0), L(1, 0) - L(0, 1)).norm();
+    const double h = p_.h[i] / options_.hFactor;
+    limiter_[i] = std::abs(div) / (std::abs(div) + curl + 1e-4 * p_.cs[i] / h);
+  }
+  // An image's velocity field is its source's mirrored: the same |div v| and |curl v|.
+  for (std::size_t g = 0; g < ghostSource_.size(); ++g)
+    limiter_[p_.nReal + g] = limiter_[ghostSource_[g]];
 }
 
 template <int Dim>
@@ -554,6 +577,7 @@ void Solver<Dim>::pairForces() {
   const bool squareSquare = nExp == 4.0;
   const auto nReal = static_cast<std::uint32_t>(p_.nReal);
   const auto nWalls = static_cast<std::size_t>(nWalls_);
+  const bool limit = options_.shearLimiter;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     Vec<Dim> acc = Vec<Dim>::Zero();
@@ -586,6 +610,7 @@ void Solver<Dim>::pairForces() {
         double viscosityScale = rhobar;
         if constexpr (Axi) viscosityScale *= 0.5 * (hoopR_[i] + hoopR_[j]);
         visc = (-alpha * cbar * mu + beta * mu * mu) / viscosityScale;
+        if (limit) visc *= 0.5 * (limiter_[i] + limiter_[j]);
         A.diagonal().array() -= visc;
         muMax = std::max(muMax, -mu);
       }
@@ -695,7 +720,7 @@ std::size_t Solver<Dim>::memoryBytes() const {
   add(nl_.offset), add(nl_.index), add(radius_), add(sigmaRho2_), add(compressiveRho2_);
   add(hoopR_), add(hoopStress_), add(kappa_);
   bytes += cells_.memoryBytes();
-  add(ghostSource_), add(ghostPlane_), add(rates_), add(wallForcePart_);
+  add(ghostSource_), add(ghostPlane_), add(rates_), add(wallForcePart_), add(limiter_);
   return bytes;
 }
 

@@ -43,9 +43,13 @@ namespace shatter::sph {
 
 struct Options {
   KernelType kernel = KernelType::CubicSpline;
-  double hFactor = 1.3;                   // h = hFactor x particle spacing
-  double alpha = 1.0;                     // linear artificial viscosity (Monaghan & Gingold 1983)
-  double beta = 2.0;                      // quadratic artificial viscosity
+  double hFactor = 1.3;  // h = hFactor x particle spacing
+  double alpha = 1.0;    // linear artificial viscosity (Monaghan & Gingold 1983)
+  double beta = 2.0;     // quadratic artificial viscosity
+  // Balsara's (1995, J. Comput. Phys. 121, 357, eq. 4.1) shear limiter: each pair's viscosity is
+  // scaled by (f_i + f_j) / 2, f = |div v| / (|div v| + |curl v| + 1e-4 c / h), which is 1 in
+  // compression and 0 in a shear or a rotation without compression.
+  bool shearLimiter = false;
   double artificialStress = 0.0;          // epsilon of Gray et al. (2001); 0 turns it off
   double artificialStressExponent = 4.0;  // n of Gray et al. (2001)
   double xsph = 0.0;                      // XSPH epsilon (Monaghan 1989); 0 turns it off
@@ -193,6 +197,7 @@ class Solver {
   void updateMaterials(double time, double dt);
   void artificialStress();
   void forces();
+  void shearLimiters();
   template <bool Axi>
   void pairForces();
   void checkState() const;
@@ -218,6 +223,7 @@ class Solver {
     double boundary = 0, viscous = 0, artificial = 0, plastic = 0;
   };
   std::vector<Rates> rates_;
+  std::vector<double> limiter_;         // Balsara's f per particle, images included
   std::vector<Vec<Dim>> wallForceSum_;  // per wall: the force of the material on it
   Budgets budgets_;
   double buildTime_ = 0;  // time of the last neighbour build (the planes' positions then)

@@ -263,7 +263,8 @@ std::pair<double, double> taylorShape(const sph::Particles<Dim>& p, double dx) {
 // The comparison behind the regression below: the axisymmetric example and the 3D quarter model
 // (examples/taylor-bar-copper-3d-quarter.yaml) at the same 0.5 mm spacing, against the issue's
 // 3 % target. Disabled: the 3D run takes a minute or two, and the target is not met yet (at
-// 80 us, both on a stonewall: length +10.2 %, foot diameter -24.7 %). Run it with
+// 80 us, both on a stonewall with Balsara's limiter: length +2.8 %, foot diameter -18.5 %; with
+// the plain viscosity +10.2 % and -24.7 %). Run it with
 //   shatter_tests --gtest_also_run_disabled_tests --gtest_filter='*TaylorBarAgainst3dQuarter*'
 TEST(Axisymmetric, DISABLED_TaylorBarAgainst3dQuarterModel) {
   const double dx = 0.5e-3;
@@ -295,18 +296,18 @@ TEST(Axisymmetric, DISABLED_TaylorBarAgainst3dQuarterModel) {
 
 // The axisymmetric Taylor bar at 0.5 mm (about 10 s on 1 core) runs stably and shortens by plastic
 // flow; its length and foot are printed beside the 3D quarter model's at the same spacing
-// (17.092 mm, 15.009 mm, from the disabled test above). The 3 % agreement is not met
-// yet (+10 % in length, -25 % in foot diameter), so no tolerance is claimed here.
+// (17.216 mm, 15.570 mm, from the disabled test above). The 3 % agreement is met by the
+// length (+2.8 %), not by the foot (-18.5 %), so no tolerance is claimed here.
 TEST(Axisymmetric, TaylorBarShortensByPlasticFlow) {
-  const double dx = 0.5e-3, quarterLength = 17.092e-3;
+  const double dx = 0.5e-3, quarterLength = 17.216e-3;
   auto axi = buildSolver<2>(
       test::deckFromText(taylorDeck("taylor-bar-copper-axisymmetric.yaml", "0.5 mm")));
   axi.initialise();
   test::advanceTo(axi, 80e-6);
   const auto [length, foot] = taylorShape(axi.particles(), dx);
   std::printf(
-      "axisymmetric Taylor bar at 0.5 mm: L = %.3f mm (3D quarter 17.092 mm, %+.2f %%), foot "
-      "%.3f mm (3D quarter 15.009 mm)\n",
+      "axisymmetric Taylor bar at 0.5 mm: L = %.3f mm (3D quarter 17.216 mm, %+.2f %%), foot "
+      "%.3f mm (3D quarter 15.570 mm)\n",
       length * 1e3, 100 * (length / quarterLength - 1), foot * 1e3);
   EXPECT_LT(length, 25.4e-3 - 3e-3);  // shortened by plastic flow, more than 3 mm
   EXPECT_GT(foot, 7.6e-3);            // the impact face has spread beyond the bar's diameter

@@ -285,11 +285,12 @@ TEST(Fem, FreeBodyConservesMomentumAndEnergy) {
 
 // The copper Taylor bar (Johnson-Cook) at 190 m/s on a frictionless stonewall, 3D quarter models
 // at 0.5 mm: hex8 FEM (examples/taylor-bar-copper-fem-3d-quarter.yaml) and SPH (the same deck
-// with solver: sph and the SPH example's artificial stress 0.3). Lengths are the bar's own (top
-// minus bottom: it may have lifted off the wall). The FEM bar shortens and mushrooms with
-// little hourglass energy and closes its energy balance. The SPH run is reported beside it: its
-// length is not within the 3 % that issue 12 asks for yet (about +5 %), so none is claimed.
-TEST(Fem, TaylorBarShortensAndIsReportedBesideSph) {
+// with solver: sph and the SPH example's options: artificial stress 0.3, Balsara's shear
+// limiter). Lengths are the bar's own (top minus bottom: it may have lifted off the wall). The
+// FEM bar shortens and mushrooms with little hourglass energy and closes its energy balance; the
+// SPH bar's length agrees within 3 % (without the limiter it is 5.6 % long: README). The foot is
+// reported: SPH's rim slides further out along the wall.
+TEST(Fem, TaylorBarLengthAgreesWithSphWithinThreePercent) {
   Config cfg =
       readDeck(std::string(SHATTER_SOURCE_DIR) + "/examples/taylor-bar-copper-fem-3d-quarter.yaml");
   auto fem = buildSolver(cfg, {0}, 0);
@@ -312,6 +313,7 @@ TEST(Fem, TaylorBarShortensAndIsReportedBesideSph) {
   // twice the largest radius of an intact particle within a spacing of the bottom + one spacing.
   cfg.bodies[0].solver = "sph";
   cfg.sph.artificialStress = 0.3;  // as examples/taylor-bar-copper-3d-quarter.yaml
+  cfg.sph.shearLimiter = true;
   sph::Solver<3> sph = shatter::buildSolver<3>(cfg);
   sph.initialise();
   test::advanceTo(sph, cfg.endTime);
@@ -332,7 +334,7 @@ TEST(Fem, TaylorBarShortensAndIsReportedBesideSph) {
       1e3 * sphLength, 100 * (sphLength / length - 1), 1e3 * sphFoot, 100 * (sphFoot / foot - 1));
   EXPECT_LT(length, 0.75 * 25.4e-3);  // it shortened by plastic flow
   EXPECT_GT(foot, 1.5 * 7.6e-3);      // and mushroomed
-  EXPECT_LT(sphLength, 0.75 * 25.4e-3);
+  EXPECT_NEAR(sphLength / length, 1.0, 0.03);
   EXPECT_LT(e.hourglass, 0.05 * e0);
   EXPECT_LT(std::abs(e.total() - e0), 1e-3 * e0);
 }
