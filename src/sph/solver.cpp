@@ -592,7 +592,8 @@ void Solver<Dim>::pairForces() {
       if (r2 >= Kernel<Dim>::kSupport * Kernel<Dim>::kSupport * hij * hij) continue;
       const double r = std::sqrt(r2);
       const double invH = 1.0 / hij;
-      const Vec<Dim> gradW = kernel_.gradFactor(r, invH) * xij;
+      const double gradFactor = kernel_.gradFactor(r, invH);
+      const Vec<Dim> gradW = gradFactor * xij;
       const Vec<Dim> vij = p_.vStar[i] - p_.vStar[j];
       Mat<Dim> A = sigmaRho2_[i] + sigmaRho2_[j];
       const bool contact = anyContactPair && !bonded(p_.body[i], p_.body[j]);
@@ -614,13 +615,13 @@ void Solver<Dim>::pairForces() {
         A.diagonal().array() -= visc;
         muMax = std::max(muMax, -mu);
       }
-      Vec<Dim> artificialForce = Vec<Dim>::Zero();  // the artificial stress's part of A grad W
+      double artificialRate = 0.0;  // the artificial stress's part of -v_ij . A grad W
       if (useR && (!contact || wallPair)) {
         const double f = kernel_.shape(r * invH) * invShapeAtSpacing;
         const double f2 = f * f;
         const Mat<Dim> As = (squareSquare ? f2 * f2 : std::pow(f, nExp)) * (p_.R[i] + p_.R[j]);
         A += As;
-        artificialForce = As * gradW;
+        artificialRate = -vij.dot(As * gradW);
       }
       // A wall pushes and never pulls: a pair whose normal stress across the wall is tensile
       // is left out (the image's normal stress is its source's).
@@ -631,8 +632,9 @@ void Solver<Dim>::pairForces() {
       const Vec<Dim> Ag = A * gradW;
       acc += p_.m[j] * Ag;
       dedt -= 0.5 * p_.m[j] * vij.dot(Ag);
-      viscous += 0.5 * p_.m[j] * visc * vij.dot(gradW);
-      artificial -= 0.5 * p_.m[j] * vij.dot(artificialForce);
+      // v_ij . grad W = gradFactor (v_ij . x_ij): the viscosity's part of -v_ij . A grad W.
+      viscous += 0.5 * p_.m[j] * visc * gradFactor * vx;
+      artificial += 0.5 * p_.m[j] * artificialRate;
       if (j >= nReal) {  // an image: work and force of the boundary
         boundaryPower += 0.5 * p_.m[j] * (p_.vStar[i] + p_.vStar[j]).dot(Ag);
         const int slot = wallSlot_[ghostPlane_[j - nReal]];
