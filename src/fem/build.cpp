@@ -58,7 +58,8 @@ std::unique_ptr<Solver> buildSolver(const Config& cfg, const std::vector<int>& b
   for (std::size_t k = 0; k < cfg.boundaries.size(); ++k) {
     const auto& bc = cfg.boundaries[k];
     if (bc.type == BoundaryType::Stonewall)  // the material on the side of most nodes
-      solver->addWall(bc.axis, bc.position, bc.velocity, 2 * above[k] >= nodes ? 1 : -1, bc.name);
+      solver->addWall(bc.axis, bc.position, bc.velocity, 2 * above[k] >= nodes ? 1 : -1, bc.name,
+                      bc.friction);
     else
       solver->addPlane(bc.axis, bc.position, bc.noSlip());
   }

@@ -148,7 +148,7 @@ void Solver::findContacts() {
   }
 }
 
-void Solver::findWalls(double time) {
+void Solver::findWalls(double time, double dt) {
   if (walls_.empty()) return;
   // Node order, one thread: the same forces and sums on any number of threads.
   std::swap(fWall_, fWallOld_);
@@ -167,6 +167,15 @@ void Solver::findWalls(double time) {
       const double push = -contactStiffness_[n] * height;  // N, along the material's side
       fWall_[n][wall.axis] += wall.side * push;
       wallForceNow_[w] += push;
+      if (wall.friction > 0) {
+        Vec3 slide = v_[n];  // the wall moves along its normal only
+        slide[wall.axis] = 0;
+        const double speed = slide.norm();
+        if (speed == 0) continue;
+        double f = wall.friction * push;
+        if (dt > 0) f = std::min(f, m_[n] * speed / dt);
+        fWall_[n] -= f / speed * slide;
+      }
     }
   }
 }

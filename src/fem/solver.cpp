@@ -83,8 +83,9 @@ void Solver::addPlane(int axis, double position, bool fixed) {
     }
 }
 
-void Solver::addWall(int axis, double position, double velocity, int side, std::string name) {
-  walls_.push_back({axis, side, position, velocity, std::move(name)});
+void Solver::addWall(int axis, double position, double velocity, int side, std::string name,
+                     double friction) {
+  walls_.push_back({axis, side, position, velocity, friction, std::move(name)});
 }
 
 void Solver::finalise(std::int64_t firstId) {
@@ -128,7 +129,7 @@ void Solver::finalise(std::int64_t firstId) {
 void Solver::initialise() {
   elementForces(0.0, 0.0);
   findContacts();
-  findWalls(0.0);
+  findWalls(0.0, 0.0);
   gatherForces();
   checkState(0.0);
 }
@@ -156,7 +157,7 @@ void Solver::evaluate(double time, double dt) {
   times_.elements += since(t0);
   t0 = Clock::now();
   findContacts();
-  findWalls(time);
+  findWalls(time, dt);
   times_.contact += since(t0);
   t0 = Clock::now();
   gatherForces();

@@ -47,9 +47,11 @@
 //   component (fixed) of the nodes on them.
 // - Stonewalls: rigid planes x_axis = position + velocity t that push and never pull. A node
 //   behind one by d is pushed out with the contact spring contact_penalty E h d along the wall's
-//   normal (no friction yet); the spring enters the time step for the nodes within an element of
-//   the wall. The work the nodes do on the walls (the springs' energy, less what a moving wall
-//   put in) is the energy balance's boundary term, and each wall's force is in the history.
+//   normal, and with Coulomb friction mu by mu times that push against the node's sliding
+//   velocity (no more than stops it within the step); the spring enters the time step for the
+//   nodes within an element of the wall. The work the nodes do on the walls (the springs' energy,
+//   less what a moving wall put in) is the energy balance's boundary term, and each wall's force is
+//   in the history.
 // - Parallel: the element loop writes only its own entries, nodes gather their elements' forces
 //   in a fixed order, so results do not depend on the thread count.
 #pragma once
@@ -77,8 +79,10 @@ class Solver final : public BodySolver<3> {
   // Holds the normal velocity (or, `fixed`, every component) of the nodes within 1e-6 of the
   // element size of the plane x_axis = position.
   void addPlane(int axis, double position, bool fixed);
-  // A stonewall x_axis = position + velocity t, the material on its `side` (+1: above).
-  void addWall(int axis, double position, double velocity, int side, std::string name);
+  // A stonewall x_axis = position + velocity t, the material on its `side` (+1: above), with
+  // Coulomb friction coefficient `friction`.
+  void addWall(int axis, double position, double velocity, int side, std::string name,
+               double friction = 0);
   // Numbers the nodes from `firstId` and lays out the gather lists; call after the bodies.
   void finalise(std::int64_t firstId);
 
@@ -118,7 +122,7 @@ class Solver final : public BodySolver<3> {
   void halfKick(double dt, bool move);
   void refreshSurface();
   void findContacts();
-  void findWalls(double time);
+  void findWalls(double time, double dt);
   void elementForces(double time, double dt);
   void gatherForces();
   void checkState(double time) const;
@@ -175,6 +179,7 @@ class Solver final : public BodySolver<3> {
   struct Wall {
     int axis = 0, side = 1;
     double position = 0, velocity = 0;  // at t = 0, m; m/s
+    double friction = 0;
     std::string name;
   };
   std::vector<Wall> walls_;

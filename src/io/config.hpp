@@ -53,6 +53,7 @@ struct BoundaryConfig {
   double position = 0;
   BoundaryType type = BoundaryType::Roller;
   double velocity = 0;  // stonewall: the wall's velocity along the axis, m/s
+  double friction = 0;  // stonewall: Coulomb friction coefficient
   std::string name;     // stonewall and fixed: names the wall's force in history.csv
   SourceLocation where;
   bool noSlip() const { return type == BoundaryType::Fixed; }

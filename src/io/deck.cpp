@@ -303,7 +303,7 @@ Config readDeck(const std::string& path) {
   if (const auto bs = root["boundaries"]) {
     if (!bs.IsSequence()) r.fail(bs, "boundaries must be a list");
     for (const auto& n : bs) {
-      r.allowKeys(n, {"type", "plane", "velocity", "name"}, "boundary");
+      r.allowKeys(n, {"type", "plane", "velocity", "friction", "name"}, "boundary");
       BoundaryConfig b;
       b.where = r.where(n);
       const std::string type = r.text(r.require(n, "type", "boundary"), "boundary type");
@@ -317,6 +317,11 @@ Config readDeck(const std::string& path) {
       if (n["velocity"] && b.type != BoundaryType::Stonewall)
         r.fail(n["velocity"], "only a stonewall moves: a " + type + " plane has no velocity");
       b.velocity = r.quantity(n, "velocity", dim::velocity, Range::any(), 0.0);
+      if (n["friction"] && b.type != BoundaryType::Stonewall)
+        r.fail(n["friction"],
+               "only a stonewall has friction (a fixed plane already holds the "
+               "material, a roller lets it slide)");
+      b.friction = r.quantity(n, "friction", dim::none, Range{0.0, 10.0}, 0.0);
       if (n["name"] && b.type == BoundaryType::Roller)
         r.fail(n["name"], "only a stonewall or a fixed plane has a name (its force is reported)");
       b.name = "wall" + std::to_string(cfg.boundaries.size() + 1);
@@ -356,7 +361,7 @@ Config readDeck(const std::string& path) {
   if (cfg.axisymmetric &&
       std::none_of(cfg.boundaries.begin(), cfg.boundaries.end(),
                    [](const BoundaryConfig& b) { return b.axis == 0 && b.position == 0; }))
-    cfg.boundaries.push_back({0, 0.0, BoundaryType::Roller, 0.0, "", r.where(dimNode)});
+    cfg.boundaries.push_back({0, 0.0, BoundaryType::Roller, 0.0, 0.0, "", r.where(dimNode)});
   for (const auto& bc : cfg.boundaries)
     if (bc.type == BoundaryType::Stonewall)
       for (const auto& b : cfg.bodies)

@@ -39,7 +39,7 @@ sph::Solver<Dim> buildSolver(const Config& cfg, const std::vector<int>& bodies,
     sph::MirrorPlane plane;
     plane.axis = bc.axis, plane.position = bc.position, plane.noSlip = bc.noSlip();
     plane.stonewall = bc.type == BoundaryType::Stonewall;
-    plane.velocity = bc.velocity, plane.name = bc.name;
+    plane.velocity = bc.velocity, plane.friction = bc.friction, plane.name = bc.name;
     std::size_t above = 0;
     for (const auto& l : lattices)
       for (const auto& x : l.points) above += x[bc.axis] > bc.position;

@@ -59,6 +59,7 @@ Solver<Dim>::Solver(Options options, std::vector<Material> materials,
   for (std::size_t k = 0; k < planes_.size(); ++k) {
     if (planes_[k].reportsForce()) wallSlot_[k] = nWalls_++;
     anyStonewall_ = anyStonewall_ || planes_[k].stonewall;
+    anyFriction_ = anyFriction_ || (planes_[k].stonewall && planes_[k].friction > 0);
   }
   wallForceSum_.assign(static_cast<std::size_t>(nWalls_), Vec<Dim>::Zero());
   placePlanes(0.0);
@@ -339,7 +340,7 @@ void Solver<Dim>::evaluate(double time, double dt) {
 
   t0 = Clock::now();
   if (options_.artificialStress > 0) artificialStress();
-  forces();
+  forces(dt);
   times_.forces += since(t0);
 }
 
@@ -497,7 +498,7 @@ void Solver<Dim>::artificialStress() {
 }
 
 template <int Dim>
-void Solver<Dim>::forces() {
+void Solver<Dim>::forces(double dt) {
   const std::size_t total = p_.size();
   sigmaRho2_.resize(total);
   const auto all = static_cast<std::int64_t>(total);
@@ -538,7 +539,34 @@ void Solver<Dim>::forces() {
     pairForces<true>();
   else
     pairForces<false>();
+  if (anyFriction_) wallFriction(dt);
   reduceBudgets();
+}
+
+template <int Dim>
+void Solver<Dim>::wallFriction(double dt) {
+  const auto n = static_cast<std::int64_t>(p_.nReal);
+  const auto w = static_cast<std::size_t>(nWalls_);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < planes_.size(); ++k) {
+      const MirrorPlane& pl = planes_[k];
+      if (!pl.stonewall || pl.friction <= 0) continue;
+      Vec<Dim>& force = wallForcePart_[static_cast<std::size_t>(i) * w + wallSlot_[k]];  // / m_i
+      const double push = pl.side * force[pl.axis];  // the normal force's / m_i, > 0 pushing
+      if (push <= 0) continue;
+      Vec<Dim> slide = p_.vStar[i];  // the wall moves along its normal only
+      slide[pl.axis] = 0;
+      const double speed = slide.norm();
+      if (speed == 0) continue;
+      double limit = pl.friction * push;  // acceleration
+      if (dt > 0) limit = std::min(limit, speed / dt);
+      const Vec<Dim> a = -limit / speed * slide;
+      p_.a[i] += a;
+      force += a;
+      rates_[i].boundary += a.dot(p_.vStar[i]);
+    }
+  }
 }
 
 template <int Dim>

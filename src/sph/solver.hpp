@@ -68,7 +68,10 @@ struct Options {
 // plane, met in the solver's body-to-body contact (compressive stress only, no tension). It
 // pushes and never pulls; standing still and frictionless it is the plane of symmetry of two
 // equal bodies colliding, so it holds energy as the contact between them does, and a moving
-// wall does the work F . V on the material.
+// wall does the work F . V on the material. With a Coulomb coefficient mu, each particle that the
+// wall's images push with the normal force F_n gets the tangential force mu F_n against its
+// sliding velocity, no more than stops the sliding within the step (sticking); its work is
+// boundary work.
 struct MirrorPlane {
   int axis = 0;
   double position = 0;  // at t = 0, m
@@ -76,6 +79,7 @@ struct MirrorPlane {
   int side = 1;  // +1: material lies at x[axis] > position
   bool stonewall = false;
   double velocity = 0;  // a stonewall's velocity along the axis, m/s
+  double friction = 0;  // a stonewall's Coulomb friction coefficient
   std::string name;     // a stonewall's or fixed plane's name, for its force
   bool reportsForce() const { return stonewall || noSlip; }
 };
@@ -196,8 +200,9 @@ class Solver {
   void gradientLoop();
   void updateMaterials(double time, double dt);
   void artificialStress();
-  void forces();
+  void forces(double dt);
   void shearLimiters();
+  void wallFriction(double dt);
   template <bool Axi>
   void pairForces();
   void checkState() const;
@@ -215,7 +220,7 @@ class Solver {
   std::vector<double> planeAt_;  // each plane's position now, m
   std::vector<int> wallSlot_;    // per plane: its slot among the walls that report force, or -1
   int nWalls_ = 0;
-  bool anyStonewall_ = false;
+  bool anyStonewall_ = false, anyFriction_ = false;
   std::vector<Vec<Dim>> wallForcePart_;  // nReal x nWalls_: force of the images on each particle
   // Per real particle / m_i: the power of its image pairs, its viscous heating, its artificial
   // stress work; and its plastic work in the last step.

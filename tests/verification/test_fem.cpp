@@ -534,5 +534,68 @@ TEST(Fem, StonewallPushesABlockBackWithItsMomentumAndEnergy) {
   blockOnWall(5.0, 1.0);
 }
 
+// A block at 5 m/s along and 10 m/s onto a stonewall with Coulomb friction 0.1, in both
+// solvers: FEM hex8 in 3D (a slab 2 mm deep, free faces) and SPH in plane strain. Each node or
+// particle gets at most mu times its push, so the tangential impulse is at most mu times the
+// normal one (Coulomb's bound, exact), against the sliding; the energy balance closes with the
+// friction's work in the boundary term. A rigid block would slide throughout and take exactly
+// mu: an elastic one sticks where its face's sliding stops, and both solvers find the same
+// ratio, within 3 %.
+TEST(Fem, StonewallFrictionBoundsTheTangentialImpulseInBothSolvers) {
+  const std::string body = R"(
+    material: {density: 7850 kg/m^3, elastic: {young_modulus: 200 GPa, poisson_ratio: 0.29}, eos: {type: linear}, strength: {type: elastic}}
+)";
+  const std::string femDeck =
+      "problem: friction-fem\ndimension: 3\nend_time: 12 us\nbodies:\n"
+      "  block:\n    solver: fem\n" +
+      body.substr(1) +
+      "    resolution: 0.5 mm\n"
+      "    box: {min: [0, 0, 0], max: [10 mm, 2 mm, 10 mm]}\n"
+      "    velocity: [5 m/s, 0, -10 m/s]\n"
+      "boundaries:\n  - {type: stonewall, plane: z = 0, friction: 0.1}\n";
+  const std::string sphDeck =
+      "problem: friction-sph\ndimension: 2\nend_time: 12 us\nbodies:\n"
+      "  block:\n" +
+      body.substr(1) +
+      "    resolution: 0.25 mm\n"
+      "    box: {min: [0, 0], max: [10 mm, 10 mm]}\n"
+      "    velocity: [5 m/s, -10 m/s]\n"
+      "boundaries:\n  - {type: stonewall, plane: y = 0, friction: 0.1}\n";
+  // FEM
+  auto fem = buildSolver(test::deckFromText(femDeck), {0}, 0);
+  fem->initialise();
+  const EnergyTerms f0 = fem->energy();
+  double t = 0;
+  while (t < 12e-6 * (1 - 1e-12)) step(*fem, t, std::min(fem->stableStep(), 12e-6 - t));
+  const EnergyTerms f1 = fem->energy();
+  const double femNormal = f1.momentum.z() - f0.momentum.z();
+  const double femTangential = f1.momentum.x() - f0.momentum.x();
+  // SPH
+  auto sph = shatter::buildSolver<2>(test::deckFromText(sphDeck));
+  sph.initialise();
+  const auto s0 = sph.totals();
+  test::advanceTo(sph, 12e-6);
+  const auto s1 = sph.totals();
+  const double sphNormal = s1.momentum[1] - s0.momentum[1];
+  const double sphTangential = s1.momentum[0] - s0.momentum[0];
+  const double sphEnergy =
+      (s1.kinetic + s1.internal - sph.boundaryWork()) / (s0.kinetic + s0.internal) - 1;
+  const double femRatio = -femTangential / femNormal, sphRatio = -sphTangential / sphNormal;
+  std::printf(
+      "friction 0.1: tangential / normal impulse FEM %.4f (energy error %.1e), SPH %.4f (energy "
+      "error %.1e); friction work %.2f %% (FEM) and %.2f %% (SPH) of the initial energy\n",
+      femRatio, f1.total() / f0.total() - 1, sphRatio, sphEnergy, 100 * f1.boundary / f0.total(),
+      -100 * sph.boundaryWork() / (s0.kinetic + s0.internal));
+  EXPECT_GT(femNormal, 0);  // pushed back
+  EXPECT_GT(sphNormal, 0);
+  EXPECT_GT(femRatio, 0);  // slowed along the wall
+  EXPECT_GT(sphRatio, 0);
+  EXPECT_LE(femRatio, 0.1 * (1 + 1e-12));  // Coulomb's bound
+  EXPECT_LE(sphRatio, 0.1 * (1 + 1e-12));
+  EXPECT_NEAR(sphRatio / femRatio, 1.0, 0.03);
+  EXPECT_LT(std::abs(f1.total() / f0.total() - 1), 0.01);
+  EXPECT_LT(std::abs(sphEnergy), 5e-3);
+}
+
 }  // namespace
 }  // namespace shatter::fem
