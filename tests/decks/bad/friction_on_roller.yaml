@@ -1,4 +1,4 @@
-# expect: 11:41 only a stonewall has friction
+# expect: 11:44 only a stonewall has friction
 problem: bad-friction-roller
 dimension: 1
 end_time: 1 us
