@@ -65,10 +65,11 @@ struct Options {
 // that carries tension and shear; its images are no symmetric counterpart of the material, so
 // the pair forces across it do net work, reported as the boundary work (see below).
 // A stonewall is a rigid wall: its images are the material's mirror images across the moving
-// plane, met in the solver's body-to-body contact (compressive stress only, no tension). It
-// pushes and never pulls; standing still and frictionless it is the plane of symmetry of two
-// equal bodies colliding, so it holds energy as the contact between them does, and a moving
-// wall does the work F . V on the material. With a Coulomb coefficient mu, each particle that the
+// plane, another body that meets the material with the whole stress of both (as across a
+// symmetry plane) while the normal stress across the wall is compressive; a pair that would pull
+// is left out. It pushes and never pulls; standing still and frictionless it is the plane of
+// symmetry of two equal bodies colliding, so it holds energy to round-off pair by pair, and a
+// moving wall does the work F . V on the material. With a Coulomb coefficient mu, each particle that the
 // wall's images push with the normal force F_n gets the tangential force mu F_n against its
 // sliding velocity, no more than stops the sliding within the step (sticking); its work is
 // boundary work.
