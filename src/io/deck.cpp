@@ -90,8 +90,9 @@ void checkRadius(const YamlReader& r, const YAML::Node& body, const ShapeSpec& s
 
 void readSph(const YamlReader& r, const YAML::Node& n, sph::Options& o) {
   r.allowKeys(n,
-              {"kernel", "h_factor", "alpha", "beta", "shear_limiter", "artificial_stress",
-               "artificial_stress_exponent", "xsph", "gradient_correction", "cfl", "sort_every"},
+              {"kernel", "h_factor", "alpha", "beta", "shear_limiter", "viscosity_switch",
+               "alpha_min", "switch_decay", "artificial_stress", "artificial_stress_exponent",
+               "xsph", "gradient_correction", "cfl", "sort_every"},
               "sph");
   if (n["kernel"]) {
     const std::string k = r.text(n["kernel"], "kernel");
@@ -114,6 +115,26 @@ void readSph(const YamlReader& r, const YAML::Node& n, sph::Options& o) {
     else
       r.fail(n["shear_limiter"], "unknown shear limiter '" + l + "' (known: none, balsara)");
   }
+  if (n["viscosity_switch"]) {
+    const std::string l = r.text(n["viscosity_switch"], "viscosity_switch");
+    if (l == "morris-monaghan")
+      o.viscositySwitch = true;
+    else if (l == "none")
+      o.viscositySwitch = false;
+    else
+      r.fail(n["viscosity_switch"],
+             "unknown viscosity switch '" + l + "' (known: none, morris-monaghan)");
+  }
+  for (const char* key : {"alpha_min", "switch_decay"})
+    if (n[key] && !o.viscositySwitch)
+      r.fail(n[key], std::string(key) + " needs viscosity_switch: morris-monaghan");
+  if (o.viscositySwitch && o.alpha <= 0)
+    r.fail(n["alpha"] ? n["alpha"] : n["viscosity_switch"],
+           "viscosity_switch needs alpha > 0: alpha is the switch's upper bound");
+  // The switch's floor lies below its upper bound, alpha.
+  o.alphaMin =
+      r.quantity(n, "alpha_min", dim::none, Range{0.0, o.alpha}, std::min(o.alphaMin, o.alpha));
+  o.switchDecay = r.quantity(n, "switch_decay", dim::none, Range{0.01, 1.0}, o.switchDecay);
   o.artificialStress =
       r.quantity(n, "artificial_stress", dim::none, Range{0.0, 1.0}, o.artificialStress);
   o.artificialStressExponent = r.quantity(n, "artificial_stress_exponent", dim::none,

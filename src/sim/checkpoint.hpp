@@ -13,7 +13,8 @@
 
 namespace shatter {
 
-inline constexpr std::int64_t kCheckpointFormat = 4;  // 3: a checksum on every dataset; 4: walls
+// 3: a checksum on every dataset; 4: walls; 5: each SPH particle's viscosity coefficient.
+inline constexpr std::int64_t kCheckpointFormat = 5;
 inline constexpr const char* kCheckpointFile = "state.h5";  // in OUT/checkpoint/
 
 // Writes `path` atomically (the previous checkpoint stays until the new one is complete).

@@ -16,6 +16,7 @@ struct Particles {
   std::vector<Vec<Dim>> x, v;
   std::vector<Vec<Dim>> vStar;  // velocity predicted at the end of the step (energy, viscosity)
   std::vector<double> m, rho, h, cs;
+  std::vector<double> alpha;  // linear artificial viscosity coefficient of the particle
   std::vector<PointState> state;
   std::vector<std::int32_t> material, body;
   std::vector<Mat<Dim>> R;  // artificial stress (only when enabled)
@@ -36,7 +37,7 @@ struct Particles {
   template <class F>
   void forEachSharedField(F&& f) {
     f("x", x), f("v", v), f("v_star", vStar), f("m", m), f("rho", rho), f("h", h), f("cs", cs),
-        f("state", state), f("material", material), f("body", body);
+        f("alpha", alpha), f("state", state), f("material", material), f("body", body);
   }
   // Applies f(name, field) to each field that only real particles carry and that persists
   // between steps.
@@ -56,7 +57,8 @@ struct Particles {
                std::int64_t globalId) {
     x.push_back(pos), v.push_back(vel), vStar.push_back(vel), m.push_back(mass),
         rho.push_back(density);
-    h.push_back(smoothing), cs.push_back(0.0), state.push_back(s), material.push_back(mat);
+    h.push_back(smoothing), cs.push_back(0.0), alpha.push_back(0.0);
+    state.push_back(s), material.push_back(mat);
     body.push_back(bod), id.push_back(globalId), a.push_back(Vec<Dim>::Zero());
     xsph.push_back(Vec<Dim>::Zero()), de.push_back(0.0), spacing.push_back(dx);
     xBuild.push_back(pos), hBuild.push_back(smoothing);

@@ -122,6 +122,8 @@ void Solver<Dim>::initialise() {
   p_.nReal = p_.id.size();
   p_.gradV.assign(p_.nReal, Mat<Dim>::Zero());
   p_.muMax.assign(p_.nReal, 0.0);
+  // A switch starts at its floor: the source raises alpha within a step where a shock starts.
+  p_.alpha.assign(p_.nReal, options_.viscositySwitch ? options_.alphaMin : options_.alpha);
   evaluate(time_, 0.0);
   dt_ = dtReference_ = stableStep();
 }
@@ -228,6 +230,7 @@ void Solver<Dim>::refreshGhosts() {
   for (std::size_t g = 0; g < ghostSource_.size(); ++g) {
     const std::size_t i = p_.nReal + g, src = ghostSource_[g];
     p_.rho[i] = p_.rho[src], p_.h[i] = p_.h[src], p_.cs[i] = p_.cs[src];
+    p_.alpha[i] = p_.alpha[src];
     p_.m[i] = p_.m[src], p_.material[i] = p_.material[src], p_.body[i] = p_.body[src];
     p_.state[i] = p_.state[src];
     p_.state[i].S = reflect(p_.state[src].S, planes_[ghostPlane_[g]].axis);
@@ -440,6 +443,7 @@ void Solver<Dim>::updateMaterials(double time, double dt) {
   const auto n = static_cast<std::int64_t>(p_.nReal);
   const double invDim = 1.0 / Dim;
   const bool axi = options_.axisymmetric;
+  const bool viscositySwitch = options_.viscositySwitch;
   rates_.resize(p_.nReal);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -472,7 +476,25 @@ void Solver<Dim>::updateMaterials(double time, double dt) {
     p_.cs[i] = mat.soundSpeed(p_.rho[i], p_.state[i]);
     const double dEps = p_.state[i].eps_p - epsBefore;
     rates_[i].plastic = dEps > 0 ? vonMises(p_.state[i].S) * dEps / p_.rho[i] : 0.0;
+    if (viscositySwitch) {
+      // d alpha / dt = a - b alpha (see solver.hpp), integrated exactly over dt.
+      const double decay = options_.switchDecay * p_.cs[i] / p_.h[i];  // 1 / tau
+      const double source = std::max(-divergence(i), 0.0);
+      const double b = decay + source;
+      if (b > 0) {
+        const double equilibrium = (decay * options_.alphaMin + source * options_.alpha) / b;
+        p_.alpha[i] = equilibrium + (p_.alpha[i] - equilibrium) * std::exp(-b * dt);
+      }
+    }
   }
+}
+
+template <int Dim>
+double Solver<Dim>::divergence(std::size_t i) const {
+  double div = p_.gradV[i].trace();
+  if (options_.axisymmetric)  // the hoop rate
+    div += kappa_[i] * p_.v[i][0] / signedRadius(p_.x[i][0], hoopR_[i]);
+  return div;
 }
 
 template <int Dim>
@@ -573,12 +595,10 @@ template <int Dim>
 void Solver<Dim>::shearLimiters() {
   limiter_.resize(p_.size());
   const auto n = static_cast<std::int64_t>(p_.nReal);
-  const bool axi = options_.axisymmetric;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const Mat<Dim>& L = p_.gradV[i];
-    double div = L.trace();
-    if (axi) div += kappa_[i] * p_.v[i][0] / signedRadius(p_.x[i][0], hoopR_[i]);  // hoop rate
+    const double div = divergence(static_cast<std::size_t>(i));
     double curl = 0;
     if constexpr (Dim == 2) curl = std::abs(L(1, 0) - L(0, 1));
     if constexpr (Dim == 3)
@@ -606,6 +626,8 @@ void Solver<Dim>::pairForces() {
   const auto nReal = static_cast<std::uint32_t>(p_.nReal);
   const auto nWalls = static_cast<std::size_t>(nWalls_);
   const bool limit = options_.shearLimiter;
+  const bool viscositySwitch = options_.viscositySwitch;
+  const double invAlpha = alpha > 0 ? 1.0 / alpha : 0.0;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     Vec<Dim> acc = Vec<Dim>::Zero();
@@ -640,6 +662,7 @@ void Solver<Dim>::pairForces() {
         if constexpr (Axi) viscosityScale *= 0.5 * (hoopR_[i] + hoopR_[j]);
         visc = (-alpha * cbar * mu + beta * mu * mu) / viscosityScale;
         if (limit) visc *= 0.5 * (limiter_[i] + limiter_[j]);
+        if (viscositySwitch) visc *= 0.5 * (p_.alpha[i] + p_.alpha[j]) * invAlpha;
         A.diagonal().array() -= visc;
         muMax = std::max(muMax, -mu);
       }
@@ -686,10 +709,14 @@ void Solver<Dim>::pairForces() {
 template <int Dim>
 double Solver<Dim>::stableStep() const {
   double dt = std::numeric_limits<double>::infinity();
+  // With the switch, each particle's own coefficients (beta scales with alpha_i); they change by
+  // at most dt max(-div v, 0) (alpha - alpha_i) within a step, a small fraction of alpha.
+  const double betaPerAlpha =
+      options_.viscositySwitch && options_.alpha > 0 ? options_.beta / options_.alpha : 0.0;
   for (std::size_t i = 0; i < p_.nReal; ++i) {
     const double h = p_.h[i];
-    const double signal =
-        p_.cs[i] + 1.2 * (options_.alpha * p_.cs[i] + options_.beta * p_.muMax[i]);
+    const double beta = options_.viscositySwitch ? betaPerAlpha * p_.alpha[i] : options_.beta;
+    const double signal = p_.cs[i] + 1.2 * (p_.alpha[i] * p_.cs[i] + beta * p_.muMax[i]);
     dt = std::min(dt, h / signal);
     const double acc = p_.a[i].norm();
     if (acc > 0) dt = std::min(dt, std::sqrt(h / acc));

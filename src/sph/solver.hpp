@@ -50,6 +50,16 @@ struct Options {
   // scaled by (f_i + f_j) / 2, f = |div v| / (|div v| + |curl v| + 1e-4 c / h), which is 1 in
   // compression and 0 in a shear or a rotation without compression.
   bool shearLimiter = false;
+  // Morris & Monaghan's (1997, J. Comput. Phys. 136, 41) time-dependent viscosity: each particle
+  // carries its own alpha_i, which the pairs average, and beta scales with it (beta_i = beta
+  // alpha_i / alpha). alpha_i relaxes to alphaMin over tau_i = h_i / (switchDecay c_i) and grows
+  // in compression, with the bounded source of Rosswog et al. (2000, Astron. Astrophys. 360,
+  // 171): d alpha_i / dt = -(alpha_i - alphaMin) / tau_i + max(-div v_i, 0) (alpha - alpha_i),
+  // so alpha (the option above) is its upper bound. Each step integrates this linear equation
+  // exactly with its coefficients frozen, so alpha_i stays within [alphaMin, alpha].
+  bool viscositySwitch = false;
+  double alphaMin = 0.1;
+  double switchDecay = 0.1;
   double artificialStress = 0.0;          // epsilon of Gray et al. (2001); 0 turns it off
   double artificialStressExponent = 4.0;  // n of Gray et al. (2001)
   double xsph = 0.0;                      // XSPH epsilon (Monaghan 1989); 0 turns it off
@@ -69,9 +79,9 @@ struct Options {
 // symmetry plane) while the normal stress across the wall is compressive; a pair that would pull
 // is left out. It pushes and never pulls; standing still and frictionless it is the plane of
 // symmetry of two equal bodies colliding, so it holds energy to round-off pair by pair, and a
-// moving wall does the work F . V on the material. With a Coulomb coefficient mu, each particle that the
-// wall's images push with the normal force F_n gets the tangential force mu F_n against its
-// sliding velocity, no more than stops the sliding within the step (sticking); its work is
+// moving wall does the work F . V on the material. With a Coulomb coefficient mu, each particle
+// that the wall's images push with the normal force F_n gets the tangential force mu F_n against
+// its sliding velocity, no more than stops the sliding within the step (sticking); its work is
 // boundary work.
 struct MirrorPlane {
   int axis = 0;
@@ -203,6 +213,7 @@ class Solver {
   void artificialStress();
   void forces(double dt);
   void shearLimiters();
+  double divergence(std::size_t i) const;  // div v of a real particle, the hoop rate included
   void wallFriction(double dt);
   template <bool Axi>
   void pairForces();

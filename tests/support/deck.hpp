@@ -34,4 +34,12 @@ void advanceTo(sph::Solver<Dim>& solver, double t) {
   }
 }
 
+// The mass-weighted mean velocity of a 1D run's particles.
+inline double meanVelocity(const sph::Solver<1>& s) {
+  const auto& p = s.particles();
+  double m = 0, mv = 0;
+  for (std::size_t i = 0; i < p.nReal; ++i) m += p.m[i], mv += p.m[i] * p.v[i][0];
+  return mv / m;
+}
+
 }  // namespace shatter::test

@@ -38,13 +38,6 @@ double energyOf(const sph::Solver<1>& s) {
   return t.kinetic + t.internal - s.boundaryWork();
 }
 
-double meanVelocity(const sph::Solver<1>& s) {
-  const auto& p = s.particles();
-  double m = 0, mv = 0;
-  for (std::size_t i = 0; i < p.nReal; ++i) m += p.m[i], mv += p.m[i] * p.v[i][0];
-  return mv / m;
-}
-
 }  // namespace
 
 TEST(Walls, StonewallPushesTheRodBackAndKeepsItsEnergy) {
@@ -65,7 +58,7 @@ TEST(Walls, StonewallPushesTheRodBackAndKeepsItsEnergy) {
     worstEnergy = std::max(worstEnergy, std::abs(energyOf(solver) - e0) / e0);
   }
   const double momentumChange = solver.totals().momentum[0] - p0;
-  const double v = meanVelocity(solver);
+  const double v = test::meanVelocity(solver);
   const double c = std::sqrt(200e9 / 7850), contact = 2 * 20e-3 / c;
   std::printf(
       "rod on a stonewall: worst energy error %.2e, impulse %.6e vs momentum change %.6e N s/m^2, "
@@ -102,9 +95,9 @@ TEST(Walls, RollerHoldsWhatAStonewallLetsGo) {
   roller.initialise(), stonewall.initialise();
   test::advanceTo(roller, t), test::advanceTo(stonewall, t);
   std::printf("at 3 L / c: rod on a roller %.3f m/s, on a stonewall %.3f m/s\n",
-              meanVelocity(roller), meanVelocity(stonewall));
-  EXPECT_LT(std::abs(meanVelocity(roller)), 2.0);  // held (1D theory: 0)
-  EXPECT_GT(meanVelocity(stonewall), 9.0);         // free (1D theory: 10 m/s)
+              test::meanVelocity(roller), test::meanVelocity(stonewall));
+  EXPECT_LT(std::abs(test::meanVelocity(roller)), 2.0);  // held (1D theory: 0)
+  EXPECT_GT(test::meanVelocity(stonewall), 9.0);         // free (1D theory: 10 m/s)
 }
 
 // The elastic-plastic piston (uniaxial strain) of LANL ExactPack's ep_piston, with its default
