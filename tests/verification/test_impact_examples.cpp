@@ -62,10 +62,11 @@ TEST(ImpactExamples, SteelSphereIntoAluminaIsStableAndConservative) {
   EXPECT_GT(sphereMomentum / sphereMass, -0.9 * 800);  // and slows the sphere
 }
 
+// The axisymmetric example (r, z) = (x, y) at 0.5 mm, the first 30 us of its 80.
 TEST(ImpactExamples, TaylorBarMushroomsAndHeats) {
   const Config cfg = test::deckFromText(example(
-      "taylor-bar-copper.yaml",
-      {{"end_time: 60 us", "end_time: 30 us"}, {"resolution: 0.25 mm", "resolution: 0.5 mm"}}));
+      "taylor-bar-copper-axisymmetric.yaml",
+      {{"end_time: 80 us", "end_time: 30 us"}, {"resolution: 0.25 mm", "resolution: 0.5 mm"}}));
   auto solver = buildSolver<2>(cfg);
   solver.initialise();
   test::advanceTo(solver, cfg.endTime);

@@ -172,26 +172,31 @@ TEST(Walls, MovingStonewallDrivesTheElasticPlasticPiston) {
 }
 
 // A fixed (no-slip) plane: its images reflect the whole velocity, which no symmetric problem
-// does, so the forces across it do net work. The balance closes when that work is counted.
+// does, so the forces across it do net work. The balance closes when that work is counted. The
+// axisymmetric copper Taylor bar at 0.5 mm, its stonewall made a fixed plane, 30 us; the
+// solver's budgets are per radian, its totals full-body.
 TEST(Walls, FixedPlaneWorkClosesTheEnergyBalance) {
-  std::ifstream in(std::string(SHATTER_SOURCE_DIR) + "/examples/taylor-bar-copper.yaml");
+  std::ifstream in(std::string(SHATTER_SOURCE_DIR) +
+                   "/examples/taylor-bar-copper-axisymmetric.yaml");
   std::stringstream ss;
   ss << in.rdbuf();
   std::string deck = ss.str();
   auto edit = [&](const std::string& from, const std::string& to) {
     const auto k = deck.find(from);
-    ASSERT_NE(k, std::string::npos) << "taylor-bar-copper.yaml no longer holds '" << from << "'";
+    ASSERT_NE(k, std::string::npos)
+        << "taylor-bar-copper-axisymmetric.yaml no longer holds '" << from << "'";
     deck.replace(k, from.size(), to);
   };
-  edit("end_time: 60 us", "end_time: 30 us");
+  edit("end_time: 80 us", "end_time: 30 us");
   edit("resolution: 0.25 mm", "resolution: 0.5 mm");
+  edit("{type: stonewall, plane: y = 0, name: anvil}", "{type: fixed, plane: y = 0, name: anvil}");
   auto solver = buildSolver<2>(test::deckFromText(deck));
   solver.initialise();
   const auto t0 = solver.totals();
   const double e0 = t0.kinetic + t0.internal;
   test::advanceTo(solver, 30e-6);
   const auto t = solver.totals();
-  const double w = solver.boundaryWork();
+  const double w = 2 * M_PI * solver.boundaryWork();
   std::printf("fixed plane: kinetic + internal changed by %.2f %%, the plane's work %.2f %%\n",
               100 * (t.kinetic + t.internal - e0) / e0, 100 * w / e0);
   EXPECT_GT(std::abs(w), 5e-3 * e0);  // not negligible: without it the balance misses
