@@ -128,9 +128,17 @@ std::vector<DriverSample> drivePoint(const Material& m, const DriverOptions& opt
   const int every = std::max(1, opt.stepsPerLeg / std::max(1, opt.samplesPerLeg));
 
   double lateral = 0;  // lateral rate D_yy = D_zz of the mixed-control paths, 1/s
+  const bool confines = opt.path == LoadPath::Triaxial && opt.confining > 0;
+  const long total =
+      static_cast<long>(opt.stepsPerLeg) * (static_cast<long>(opt.targets.size()) + confines);
+  long done = 0;
+  const auto stepped = [&] {
+    if (opt.progress && (++done % DriverOptions::kProgressEvery == 0 || done == total))
+      opt.progress(done, total);
+  };
 
   // Triaxial: bring the point to the confining pressure under stress control.
-  if (opt.path == LoadPath::Triaxial && opt.confining > 0) {
+  if (confines) {
     const double volRate = opt.rate;  // volumetric strain rate used to size the steps
     const double epsV = opt.confining / K;
     const int n = opt.stepsPerLeg;
@@ -142,6 +150,7 @@ std::vector<DriverSample> drivePoint(const Material& m, const DriverOptions& opt
       const Mat3 D = -x / 3.0 * Mat3::Identity();
       pt.advance(D, dt, h);
       if (step % every == 0 || step == n) out.push_back(sampleOf(pt, m, 0.0, D));
+      stepped();
     }
     pt.strain.setZero();  // the axial measure starts after confinement
   }
@@ -152,7 +161,10 @@ std::vector<DriverSample> drivePoint(const Material& m, const DriverOptions& opt
   double current = 0;
   for (double target : opt.targets) {
     const double delta = internal(target) - current;
-    if (delta == 0) continue;
+    if (delta == 0) {
+      done += opt.stepsPerLeg;
+      continue;
+    }
     const double sign = delta > 0 ? 1.0 : -1.0;
     const int n = opt.stepsPerLeg;
     const double dt = std::abs(delta) / (opt.rate * n);
@@ -191,6 +203,7 @@ std::vector<DriverSample> drivePoint(const Material& m, const DriverOptions& opt
       pt.advance(D, dt, h);
       const double now = current + delta * step / n;
       if (step % every == 0 || step == n) out.push_back(sampleOf(pt, m, external(now), D));
+      stepped();
       if (!std::isfinite(pt.s.p) || !std::isfinite(pt.s.S.squaredNorm()))
         throw std::runtime_error("material-test: non-finite stress at measure " +
                                  std::to_string(external(now)));

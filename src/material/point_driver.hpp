@@ -14,6 +14,7 @@
 // A path has one or more legs: the driven measure goes from its current value to each target in
 // turn (a leg back to a lower value unloads).
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ struct DriverOptions {
   double cellSize = 1e-3;       // cell size seen by regularised failure models, m
   int stepsPerLeg = 4000;       // at least this many steps per leg
   int samplesPerLeg = 400;      // rows recorded per leg
+  // Called every kProgressEvery steps and at the end with the steps done and the steps in all.
+  std::function<void(long done, long total)> progress;
+  static constexpr long kProgressEvery = 4096;
 };
 
 // One recorded state.

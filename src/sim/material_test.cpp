@@ -5,6 +5,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,6 +19,7 @@
 #include "io/output_file.hpp"
 #include "io/output_folder.hpp"
 #include "sim/plots.hpp"
+#include "sim/progress.hpp"
 
 namespace shatter {
 
@@ -117,7 +120,23 @@ int runMaterialTest(const MaterialTestOptions& o) {
     checkReplaceable(out, {"summary.json", "material_test.csv"});
   }
 
+  // Progress on stderr at the cadence of a run's (sim/progress.hpp): a long test is never silent.
+  const bool tty = isatty(STDERR_FILENO);
+  const auto start = std::chrono::steady_clock::now();
+  auto last = start;
+  bool printed = false;
+  d.progress = [&](long done, long total) {
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last).count() <= (tty ? 0.5 : 10.0)) return;
+    const double wall = std::chrono::duration<double>(now - start).count();
+    std::fprintf(stderr, "%smaterial-test: step %ld of %ld (%.1f %%)  ETA %s%s", tty ? "\r" : "",
+                 done, total, 100.0 * done / total,
+                 formatDuration(wall * (total - done) / done).c_str(), tty ? "   " : "\n");
+    last = now;
+    printed = true;
+  };
   const auto samples = drivePoint(m, d);  // before touching the output folder
+  if (printed && tty) std::fprintf(stderr, "\n");
 
   // A folder of this process only: a sibling of `out` that did not exist before.
   std::string tmpName = out.filename().string();

@@ -42,3 +42,18 @@ grep -q "rate" "$tmp/err" || fail "wrong-unit rate: the message does not name --
 grep -q "temperature" "$tmp/err" || fail "negative temperature: the message does not name --temperature"
 [ ! -e "$tmp/bad" ] || fail "output written for a negative temperature"
 echo "ok: material-test"
+
+# A test of 2^31 - 1 steps per leg is never silent: a progress line (step, fraction, ETA) within
+# 10 s of wall time, at least, on a stderr that is not a terminal.
+"$shatter" material-test copper-ofhc-johnson-cook --path uniaxial-strain --to 0.1 \
+  --steps 2147483647 --out "$tmp/long" --no-plots 2> "$tmp/long.err" &
+pid=$!
+for _ in $(seq 1 130); do
+  grep -q "material-test: step" "$tmp/long.err" && break
+  sleep 0.1
+done
+kill -KILL $pid 2> /dev/null
+wait $pid 2> /dev/null
+grep -q "material-test: step [0-9]* of 2147483647 (.*%)  ETA" "$tmp/long.err" || { cat "$tmp/long.err"; fail "no progress within 13 s"; }
+[ ! -e "$tmp/long" ] || fail "a killed material-test left its output folder"
+echo "ok: a long material-test reports its progress: $(head -1 "$tmp/long.err")"
