@@ -21,6 +21,9 @@ namespace shatter {
 namespace {
 
 constexpr double kMaxFrames = 1e5;  // frames an output interval may ask for
+// Speeds of bodies and walls: 100 km/s, above the fastest natural impacts (about 72 km/s) and any
+// launcher; faster, the shocked material's sound speed drives the step toward nothing.
+constexpr double kMaxSpeed = 1e5;
 
 int axisIndex(const YamlReader& r, const YAML::Node& node, const std::string& letter,
               int dimension) {
@@ -249,7 +252,13 @@ Config readDeck(const std::string& path) {
                               "resolution", Range{1e-9, 1e6});
     b.shape = readShape(r, n, D, b.name);
     if (cfg.axisymmetric) checkRadius(r, n, b.shape, b.name);
-    if (n["velocity"]) b.velocity = r.vector(n["velocity"], D, dim::velocity, "velocity");
+    if (n["velocity"]) {
+      b.velocity = r.vector(n["velocity"], D, dim::velocity, "velocity");
+      if (!(b.velocity.norm() <= kMaxSpeed))
+        r.fail(n["velocity"], "body '" + b.name + "' moves at " + formatNumber(b.velocity.norm()) +
+                                  " m/s; the allowed range is up to " + formatNumber(kMaxSpeed) +
+                                  " m/s");
+    }
     b.internalEnergy =
         r.quantity(n, "internal_energy", dim::specific_energy, Range::nonNegative(), 0.0);
     readFdemBody(r, n, b);
@@ -337,7 +346,7 @@ Config readDeck(const std::string& path) {
                "unknown boundary type '" + type + "' (known: roller, symmetry, fixed, stonewall)");
       if (n["velocity"] && b.type != BoundaryType::Stonewall)
         r.fail(n["velocity"], "only a stonewall moves: a " + type + " plane has no velocity");
-      b.velocity = r.quantity(n, "velocity", dim::velocity, Range::any(), 0.0);
+      b.velocity = r.quantity(n, "velocity", dim::velocity, Range{-kMaxSpeed, kMaxSpeed}, 0.0);
       if (n["friction"] && b.type != BoundaryType::Stonewall)
         r.fail(n["friction"],
                "only a stonewall has friction (a fixed plane already holds the "
