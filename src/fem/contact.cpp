@@ -55,7 +55,7 @@ void Solver::refreshSurface() {
   surfaceDirty_ = false;
 }
 
-void Solver::findContacts() {
+void Solver::findContacts(double dt) {
   if (!contactActive_) return;
   if (surfaceDirty_) refreshSurface();
   // Cells as large as the largest surface triangle plus the deepest penetration looked for, so
@@ -137,7 +137,25 @@ void Solver::findContacts() {
     if (c.node < 0) continue;
     const auto& t = surfaceTri_[c.tri];
     const double k = contactStiffness_[c.node];
-    const Vec3 f = k * c.depth * c.normal;
+    Vec3 f = k * c.depth * c.normal;
+    // Coulomb friction against the node's sliding over the face (the relative velocity at the
+    // projection), no more than stops that sliding within the step: the force f on the node
+    // and -w f on the face change the sliding speed by dt f (1 / m_n + sum w_j^2 / m_j).
+    if (options_.contactFriction > 0) {
+      Vec3 rel = v_[c.node];
+      for (int j = 0; j < 3; ++j) rel -= c.weight[j] * v_[t[j]];
+      const Vec3 slide = rel - rel.dot(c.normal) * c.normal;
+      const double speed = slide.norm();
+      if (speed > 0) {
+        double ft = options_.contactFriction * k * c.depth;
+        if (dt > 0) {
+          double compliance = 1 / m_[c.node];
+          for (int j = 0; j < 3; ++j) compliance += c.weight[j] * c.weight[j] / m_[t[j]];
+          ft = std::min(ft, speed / (dt * compliance));
+        }
+        f -= ft / speed * slide;
+      }
+    }
     fContact_[c.node] += f;
     contactRow_[c.node] += 2 * k;
     for (int j = 0; j < 3; ++j) {

@@ -19,6 +19,8 @@ struct Options {
   // Contact penalty as a multiple of E h (N/m, h the node's element size): a node d behind a
   // face of another body is pushed back by contact_penalty E h d.
   double contactPenalty = 1.0;
+  // Coulomb friction coefficient between bodies (fem/solver.hpp).
+  double contactFriction = 0.0;
   double cfl = 0.9;  // fraction of the element's stable step l_e / (Q + sqrt(Q^2 + c^2))
 };
 

@@ -128,7 +128,7 @@ void Solver::finalise(std::int64_t firstId) {
 
 void Solver::initialise() {
   elementForces(0.0, 0.0);
-  findContacts();
+  findContacts(0.0);
   findWalls(0.0, 0.0);
   gatherForces();
   checkState(0.0);
@@ -156,7 +156,7 @@ void Solver::evaluate(double time, double dt) {
   elementForces(time, dt);
   times_.elements += since(t0);
   t0 = Clock::now();
-  findContacts();
+  findContacts(dt);
   findWalls(time, dt);
   times_.contact += since(t0);
   t0 = Clock::now();

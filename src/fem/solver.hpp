@@ -41,7 +41,10 @@
 //   round-off. A contact counts only if the node came through that face: at the start of the
 //   step it was in front of it, or no deeper than its contact then. The candidates come from a cell
 //   search (sorted cell keys) over the triangles. Surfaces are rebuilt when an element erodes. The
-//   springs' frequency sqrt(2 k / m) enters the time step. No friction and no self-contact yet.
+//   springs' frequency sqrt(2 k / m) enters the time step. With Coulomb friction mu
+//   (`contact_friction`), each contact also pushes the node by mu times its normal force against
+//   its sliding over the face (no more than stops it within the step), and the face back; the
+//   friction's work is in the contact energy. No self-contact yet.
 // - Lumped masses rho_0 V_0 / 8 per node; central differences through the run's drift /
 //   evaluate / kick. Boundary planes hold the normal velocity (symmetry, roller) or every
 //   component (fixed) of the nodes on them.
@@ -121,7 +124,7 @@ class Solver final : public BodySolver<3> {
   // v += dt/2 a with the held components zeroed; then x += dt v when `move` (the drift).
   void halfKick(double dt, bool move);
   void refreshSurface();
-  void findContacts();
+  void findContacts(double dt);
   void findWalls(double time, double dt);
   void elementForces(double time, double dt);
   void gatherForces();

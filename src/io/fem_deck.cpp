@@ -6,7 +6,7 @@ namespace shatter {
 void readFemOptions(const YamlReader& r, const YAML::Node& n, fem::Options& o) {
   r.allowKeys(n,
               {"hourglass", "hourglass_coefficient", "bulk_viscosity_quadratic",
-               "bulk_viscosity_linear", "contact_penalty", "cfl"},
+               "bulk_viscosity_linear", "contact_penalty", "contact_friction", "cfl"},
               "fem");
   if (const YAML::Node h = n["hourglass"]) {
     const std::string type = r.text(h, "hourglass");
@@ -27,6 +27,8 @@ void readFemOptions(const YamlReader& r, const YAML::Node& n, fem::Options& o) {
       r.quantity(n, "bulk_viscosity_linear", dim::none, Range{0.0, 10.0}, o.linearViscosity);
   o.contactPenalty =
       r.quantity(n, "contact_penalty", dim::none, Range{0.01, 100.0}, o.contactPenalty);
+  o.contactFriction =
+      r.quantity(n, "contact_friction", dim::none, Range{0.0, 10.0}, o.contactFriction);
   o.cfl = r.quantity(n, "cfl", dim::none, Range{0.0, 1.0, true, false}, o.cfl);
 }
 

@@ -597,5 +597,80 @@ TEST(Fem, StonewallFrictionBoundsTheTangentialImpulseInBothSolvers) {
   EXPECT_LT(std::abs(sphEnergy), 5e-3);
 }
 
+// Friction between FEM bodies (`fem: {contact_friction: 0.1}`, contact_penalty 0.1): the block of
+// the test above at (5, -10) m/s, 0.05 mm above a slab of the same steel at rest, twice as long
+// and 4 mm thick. Each contact
+// pushes its node along the face by at most mu times its normal force, and the face back with
+// the same force: the block's tangential impulse is at most mu times its normal one, the pair's
+// momentum holds to round-off, and the energy closes with the friction's work in the contact term.
+// Without friction the block keeps its tangential momentum, to the tilt of the deformed faces.
+TEST(Fem, ContactFrictionBetweenBodiesBoundsTheTangentialImpulse) {
+  const auto deck = [](const char* friction) {
+    return std::string(R"(
+problem: fem-contact-friction
+dimension: 3
+end_time: 12 us
+bodies:
+  block:
+    solver: fem
+    material: {density: 7850 kg/m^3, elastic: {young_modulus: 200 GPa, poisson_ratio: 0.29}, eos: {type: linear}, strength: {type: elastic}}
+    resolution: 0.5 mm
+    box: {min: [0, 0, 0.05 mm], max: [10 mm, 2 mm, 10.05 mm]}
+    velocity: [5 m/s, 0, -10 m/s]
+  slab:
+    solver: fem
+    material: {density: 7850 kg/m^3, elastic: {young_modulus: 200 GPa, poisson_ratio: 0.29}, eos: {type: linear}, strength: {type: elastic}}
+    resolution: 0.5 mm
+    box: {min: [-5 mm, 0, -4 mm], max: [15 mm, 2 mm, 0]}
+fem: {contact_penalty: 0.1, contact_friction: )") +
+           friction + "}\n";
+  };
+  struct Outcome {
+    Vec3 block, slab, total;  // momentum changes, N s
+    double scale = 0, energyError = 0, contactShare = 0;
+  };
+  const auto run = [&](const char* friction) {
+    auto fem = buildSolver(test::deckFromText(deck(friction)), {0, 1}, 0);
+    fem->initialise();
+    const auto momenta = [&] {
+      const PointView<3> p = fem->points();
+      std::array<Vec3, 2> out{Vec3::Zero(), Vec3::Zero()};
+      for (std::size_t i = 0; i < p.count; ++i) out[p.body(i)] += p.m(i) * p.velocity(i);
+      return out;
+    };
+    const auto p0 = momenta();
+    const EnergyTerms e0 = fem->energy();
+    double t = 0;
+    while (t < 12e-6 * (1 - 1e-12)) step(*fem, t, std::min(fem->stableStep(), 12e-6 - t));
+    const auto p1 = momenta();
+    const EnergyTerms e1 = fem->energy();
+    Outcome o;
+    o.block = p1[0] - p0[0], o.slab = p1[1] - p0[1], o.total = o.block + o.slab;
+    o.scale = e0.momentumScale;
+    o.energyError = e1.total() / e0.total() - 1;
+    o.contactShare = e1.contact / e0.total();
+    return o;
+  };
+  const Outcome with = run("0.1"), without = run("0");
+  const double ratio = -with.block.x() / with.block.z();
+  std::printf(
+      "FEM bodies, friction 0.1: block's tangential / normal impulse %.4f, momentum error %.1e, "
+      "energy error %.1e, contact energy %.2f %%; without friction: tangential %.2e N s, energy "
+      "error %.1e\n",
+      ratio, with.total.norm() / with.scale, with.energyError, 100 * with.contactShare,
+      without.block.x(), without.energyError);
+  EXPECT_GT(with.block.z(), 0);                      // pushed back
+  EXPECT_GT(ratio, 0.5 * 0.1);                       // slowed along the slab, mostly sliding
+  EXPECT_LE(ratio, 0.1 * (1 + 1e-9));                // Coulomb's bound
+  EXPECT_LT(with.total.norm(), 1e-12 * with.scale);  // action and reaction
+  // The penalty contact's own energy error (contacts that start within a step: README), 1.3 %
+  // here without friction, bounds the balance; friction does not add to it.
+  EXPECT_LT(std::abs(with.energyError), 0.02);
+  EXPECT_LT(std::abs(with.energyError), std::abs(without.energyError) + 1e-3);
+  EXPECT_GT(with.contactShare, 0);  // the friction's work is in the contact term
+  // Without friction only the tilt of the deformed faces turns the normal force sideways.
+  EXPECT_LT(std::abs(without.block.x()), 0.01 * std::abs(with.block.x()));
+}
+
 }  // namespace
 }  // namespace shatter::fem
