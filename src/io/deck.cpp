@@ -399,11 +399,6 @@ Config readDeck(const std::string& path) {
           throw InputError("a stonewall acts on SPH and FEM bodies; body '" + b.name +
                                "' is solver fdem (use a roller or a fixed plane)",
                            bc.where);
-  // An FEM body's mesh is made and checked now (clipped by the planes above), so that `shatter
-  // check` refuses what the run would.
-  for (const auto& b : cfg.bodies)
-    if (b.solver == "fem") fem::meshBody(cfg, b);
-
   if (const auto gs = root["gauges"]) {
     if (!gs.IsMap()) r.fail(gs, "gauges must be a map of named gauges");
     for (const auto& kv : gs) {
@@ -514,6 +509,10 @@ Config readDeck(const std::string& path) {
     }
   }
   cfg.size = checkDeckLimits(cfg);
+  // An FEM body's mesh is made and checked now (clipped by the planes), so that `shatter check`
+  // refuses what the run would; after the size limits, which refuse a mesh too large to make.
+  for (const auto& b : cfg.bodies)
+    if (b.solver == "fem") fem::meshBody(cfg, b);
   cfg.warnings = deckWarnings(cfg);
   return cfg;
 }

@@ -118,9 +118,11 @@ SizeEstimate checkDeckLimits(const Config& cfg) {
                              axisName(d) + ", faster than light",
                          b.where);
     const double cells = std::max(1.0, measure(b.shape, dim) / std::pow(b.resolution, dim));
-    // An FDEM body's triangles: two per square of its element size.
+    // An FDEM body's triangles: two per square of its element size; an FEM body's hexahedra: one
+    // per cube.
+    const bool meshed = b.solver == "fdem" || b.solver == "fem";
     const double points = b.solver == "fdem" ? 2 * cells : cells;
-    (b.solver == "fdem" ? size.elements : size.particles) += points;
+    (meshed ? size.elements : size.particles) += points;
     if (points > largest) largest = points, largestBody = &b;
   }
   for (const auto& p : cfg.boundaries)
