@@ -63,6 +63,21 @@ FolderLock prepareOutput(const fs::path& out, const RunOptions& opt) {
   return lock;
 }
 
+// Steps a run may need at the stable step of its initial state: 10^9 steps are days of a small
+// run; more means a quantity out of scale (a sound speed of 10^40 m/s, a body 10^-20 m thick)
+// and a run that would never end.
+constexpr double kMaxSteps = 1e9;
+
+void refuseEndlessRun(double time, double dt, const Config& cfg) {
+  const double steps = (cfg.endTime - time) / dt;
+  if (steps <= kMaxSteps) return;
+  throw InputError("the run needs about " + formatNumber(steps) + " steps to reach t = " +
+                   formatNumber(cfg.endTime) + " s at the stable step of its initial state, " +
+                   formatNumber(dt) +
+                   " s: more than 10^9; a sound speed, modulus or size in the deck is out of "
+                   "scale, or end_time is too long");
+}
+
 // A resumed run must have somewhere to go: a finished run continues only to a later --end-time.
 void refuseNothingToRun(double time, const Config& cfg, const RunOptions& opt,
                         const fs::path& out) {
@@ -127,6 +142,7 @@ int runDim(const Config& cfg, const RunOptions& opt) {
     refuseNothingToRun(sim.time(), cfg, opt, out);
     rs.schedule.continueAfter(sim.time());
   }
+  refuseEndlessRun(sim.time(), sim.dt(), cfg);
   const FolderLock lock = prepareOutput(out, opt);
   for (const auto& m : cfg.materials)
     for (const auto& c : m.citations) std::cerr << "material " << m.name << ": " << c << '\n';
