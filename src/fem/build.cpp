@@ -15,10 +15,13 @@ HexMesh meshBody(const Config& cfg, const BodyConfig& b) {
   } else if (const auto* cyl = std::get_if<CylinderSpec>(&b.shape)) {
     mesh = cylinderMesh(cyl->base, cyl->axis, cyl->radius, cyl->length, b.resolution);
   } else {
-    throw InputError(what +
-                         ": an FEM body is a box or a cylinder (hex8 meshes); a sphere needs "
-                         "the tet4 element, which does not exist yet",
-                     b.where);
+    const auto& sphere = std::get<SphereSpec>(b.shape);
+    if (sphere.innerRadius > 0)
+      throw InputError(what +
+                           ": an FEM body is a box, a cylinder or a solid sphere (hex8 meshes); "
+                           "a hollow sphere is not meshed yet",
+                       b.where);
+    mesh = sphereMesh(sphere.center, sphere.radius, b.resolution);
   }
   // Clip to the material side of each plane: the side holding most of the elements.
   for (const auto& bc : cfg.boundaries) {

@@ -93,6 +93,35 @@ HexMesh cylinderMesh(const Vec3& base, const Vec3& axis, double radius, double l
   return mesh;
 }
 
+HexMesh sphereMesh(const Vec3& center, double radius, double size) {
+  const int m = divisions(radius, size), n = 2 * m;
+  // Parameter p in [-1, 1]^3, s = |p|_inf. Each point moves along its ray to the radius
+  // r s ((1 - s) k |p| / s + s): x = r ((1 - s) k p + s^2 p / |p|). Near the centre that is the
+  // cube k r p; at s = 1 the sphere. The radius grows along every ray (its slope in s,
+  // r (a + 2 s (1 - a)) with a = k |p| / s <= k sqrt 3, stays positive while k sqrt 3 < 2) and the
+  // map is smooth, so no element folds or degenerates; with k = 0.8 the elements at the surface
+  // are 1.2 r / m deep at the faces' centres and 0.61 r / m along the cube's diagonals. The
+  // planes through the centre normal to the axes are grid planes, so symmetry planes cut along
+  // element faces.
+  constexpr double k = 0.8;
+  HexMesh mesh;
+  mesh.nodes.reserve(static_cast<std::size_t>(n + 1) * (n + 1) * (n + 1));
+  for (int kz = 0; kz <= n; ++kz)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        const Vec3 p(-1.0 + 2.0 * i / n, -1.0 + 2.0 * j / n, -1.0 + 2.0 * kz / n);
+        const double s = p.cwiseAbs().maxCoeff(), norm = p.norm();
+        const Vec3 x = norm > 0 ? ((1 - s) * k * p + s * s / norm * p).eval() : Vec3::Zero().eval();
+        mesh.nodes.push_back(center + radius * x);
+      }
+  auto index = [&](int i, int j, int k) { return i + (n + 1) * (j + (n + 1) * k); };
+  mesh.hexes.reserve(static_cast<std::size_t>(n) * n * n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) mesh.hexes.push_back(hexOf(i, j, k, n, n, index));
+  return mesh;
+}
+
 void clipMesh(HexMesh& mesh, int axis, double position, int side, double size,
               const std::string& what, const SourceLocation& where) {
   const double tol = 1e-6 * size;

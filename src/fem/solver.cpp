@@ -261,7 +261,7 @@ void Solver::elementForces(double time, double dt) {
 
     // Hourglass control.
     if (kappa > 0) {
-      double hgWork = 0;
+      double hgWork = 0, gammaMax = 0;
       Vec3 hg[8];
       for (int k = 0; k < 8; ++k) hg[k].setZero();
       double scale;
@@ -277,12 +277,14 @@ void Solver::elementForces(double time, double dt) {
         Vec3 gx = Vec3::Zero();
         for (int k = 0; k < 8; ++k) gx += G[k] * x[k];
         gx /= V;
-        double gamma[8];
+        double gamma[8], gamma2 = 0;
         Vec3 qa = Vec3::Zero();
         for (int k = 0; k < 8; ++k) {
           gamma[k] = G[k] - B[k].dot(gx);
           qa += gamma[k] * v[k];
+          gamma2 += gamma[k] * gamma[k];
         }
+        gammaMax = std::max(gammaMax, gamma2);
         Vec3 Q;
         if (stiffness) {
           // The work over the step is the trapezoid of the old and new Q on dt q (exact for
@@ -299,6 +301,15 @@ void Solver::elementForces(double time, double dt) {
       }
       for (int k = 0; k < 8; ++k) f[k] += hg[k];
       hourglassWork_[e] += hgWork;
+      // The viscous form damps a hourglass mode, which has no stiffness, at the rate
+      // r = scale |gamma|^2 / m (m = rho V / 8, the element's share of a node): central
+      // differences stay stable while dt r < 2. On a regular element 2 / r = 1.25 l / c, above
+      // its elastic step; a skewed one (a sphere mesh's corners) has a larger |gamma|.
+      if (!stiffness) {
+        const double r = scale * gammaMax * 8 / (rho_[e] * V), w = 2 / dtElement_[e];
+        const double xi = r / (2 * w);
+        dtElement_[e] *= std::sqrt(1 + xi * xi) - xi;
+      }
     }
   }
   if (newlyEroded) surfaceDirty_ = true;

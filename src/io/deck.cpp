@@ -269,10 +269,10 @@ Config readDeck(const std::string& path) {
       const YAML::Node sn = n["solver"];
       if (D != 3 || cfg.axisymmetric)
         r.fail(sn, "solver fem runs in 3D (hex8 elements): the deck needs dimension: 3");
-      if (std::holds_alternative<SphereSpec>(b.shape))
+      if (const auto* sphere = std::get_if<SphereSpec>(&b.shape); sphere && sphere->innerRadius > 0)
         r.fail(sn,
-               "an FEM body is a box or a cylinder (hex8 meshes); a sphere needs the tet4 "
-               "element, which does not exist yet");
+               "an FEM body is a box, a cylinder or a solid sphere (hex8 meshes); a hollow "
+               "sphere is not meshed yet");
     }
     cfg.bodies.push_back(b);
   }

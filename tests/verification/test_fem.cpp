@@ -111,6 +111,38 @@ TEST(Fem, HexMeshesAreValidAndCylindersKeepTheirVolume) {
   }
 }
 
+// The sphere's mesh: every element's Jacobian positive at its corners, at any division; its volume
+// (a polyhedron inscribed in the sphere, up to the rim nodes' spacing) below the sphere's and
+// converging at second order in the element size; a quarter (x = 0, y = 0) keeps a quarter of
+// the elements.
+TEST(Fem, SphereMeshIsValidAndItsVolumeConvergesAtSecondOrder) {
+  const double R = 6.35e-3;
+  std::vector<double> errors;
+  for (const int m : {4, 8, 16}) {
+    const double size = R / m;
+    const HexMesh ball = sphereMesh(Vec3(1e-3, -2e-3, 3e-3), R, size);
+    EXPECT_EQ(ball.hexes.size(), static_cast<std::size_t>(8 * m * m * m));
+    EXPECT_NO_THROW(checkHexMesh(ball, "sphere", {}));
+    Solver s(Options{}, {elastic(7850, 200e9, 0.29)}, {"sphere"});
+    s.addBody(ball, 0, 0, Vec3::Zero(), 0, size);
+    s.finalise(0);
+    double V = 0;
+    for (std::size_t e = 0; e < s.elementCount(); ++e) V += s.volume(e);
+    const double exact = 4.0 / 3.0 * M_PI * R * R * R;
+    std::printf("sphere mesh, m = %d (%zu elements): volume %.6f of the sphere's\n", m,
+                ball.hexes.size(), V / exact);
+    EXPECT_LT(V, exact);
+    errors.push_back(1 - V / exact);
+  }
+  EXPECT_NEAR(errors[0] / errors[1], 4.0, 1.0);  // second order
+  EXPECT_NEAR(errors[1] / errors[2], 4.0, 1.0);
+  HexMesh quarter = sphereMesh(Vec3::Zero(), R, R / 4);
+  clipMesh(quarter, 0, 0.0, 1, R / 4, "quarter", {});
+  clipMesh(quarter, 1, 0.0, 1, R / 4, "quarter", {});
+  EXPECT_EQ(4 * quarter.hexes.size(), 8u * 4 * 4 * 4);
+  EXPECT_NO_THROW(checkHexMesh(quarter, "quarter", {}));
+}
+
 TEST(Fem, PatchTestUniformStrainIsExactOnADistortedMesh) {
   // Interior nodes of a 4 x 4 x 4 box moved at random by up to 0.2 element sizes: a linear
   // velocity field gives every element the same stress, and the interior nodes no net force.
@@ -532,6 +564,56 @@ TEST(Fem, StonewallPushesABlockBackWithItsMomentumAndEnergy) {
   EXPECT_LT(blockOnWall(0.0, 0.1), 0.01);
   blockOnWall(0.0, 1.0);
   blockOnWall(5.0, 1.0);
+}
+
+// An FEM sphere (the hex8 sphere mesh, a quarter on the planes x = 0 and y = 0) at 20 m/s onto
+// a frictionless stonewall: elastic, it bounces back, and the energy (the hourglass work
+// included) holds to the penalty contact's error (1 %). With the viscous hourglass form the
+// skewed elements along the mesh's diagonals went unstable at 12.5 us (an element inverted;
+// with the penalty at 1 the energy grew 4000-fold) until their hourglass damping entered their
+// stable step; that form then takes 13 % of the energy at this coarse mesh (6 elements per
+// radius), the stiffness form 0.3 %.
+TEST(Fem, SphereBouncesOffAStonewall) {
+  const auto bounce = [](const char* hourglass) {
+    Config cfg = test::deckFromText(std::string(R"(
+problem: fem-sphere-on-wall
+dimension: 3
+end_time: 20 us
+bodies:
+  ball:
+    solver: fem
+    material: {density: 7850 kg/m^3, elastic: {young_modulus: 200 GPa, poisson_ratio: 0.29}, eos: {type: linear}, strength: {type: elastic}}
+    resolution: 0.5 mm
+    sphere: {center: [0, 0, 3.05 mm], radius: 3 mm}
+    velocity: [0, 0, -20 m/s]
+boundaries:
+  - {type: symmetry, plane: x = 0}
+  - {type: symmetry, plane: y = 0}
+  - {type: stonewall, plane: z = 0, name: anvil}
+fem: {contact_penalty: 0.1, hourglass: )") +
+                                    hourglass + "}\n");
+    auto fem = buildSolver(cfg, {0}, 0);
+    fem->initialise();
+    const EnergyTerms e0 = fem->energy();
+    double t = 0, worst = 0;
+    while (t < 20e-6 * (1 - 1e-12)) {
+      step(*fem, t, std::min(fem->stableStep(), 20e-6 - t));
+      worst = std::max(worst, std::abs(fem->energy().total() / e0.total() - 1));
+    }
+    const EnergyTerms e1 = fem->energy();
+    const double mass = 7850 * M_PI / 3 * std::pow(3e-3, 3);  // a quarter of the ball
+    const double vz = e1.momentum.z() / mass;
+    std::printf(
+        "FEM sphere on a stonewall, %s hourglass control: %zu elements, rebound %.2f m/s of 20, "
+        "worst energy error %.1e, hourglass energy %.2f %%\n",
+        hourglass, fem->elementCount(), vz, worst, 100 * e1.hourglass / e0.total());
+    EXPECT_GT(vz, 0.8 * 20);  // bounced back, most of its energy in the rebound
+    EXPECT_LE(vz, 20 * (1 + 1e-6));
+    EXPECT_LT(worst, 0.01);
+    return e1.hourglass / e0.total();
+  };
+  bounce("viscous");
+  EXPECT_LT(bounce("stiffness"), 0.01);
 }
 
 // A block at 5 m/s along and 10 m/s onto a stonewall with Coulomb friction 0.1, in both

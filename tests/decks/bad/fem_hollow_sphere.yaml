@@ -1,4 +1,4 @@
-# expect: 7:13 tet4
+# expect: 7:13 a hollow sphere is not meshed yet
 problem: bad-fem-sphere
 dimension: 3
 end_time: 1 us
@@ -7,4 +7,4 @@ bodies:
     solver: fem
     material: copper-ofhc-johnson-cook
     resolution: 1 mm
-    sphere: {center: [0, 0, 0], radius: 5 mm}
+    sphere: {center: [0, 0, 0], radius: 5 mm, inner_radius: 3 mm}
