@@ -254,10 +254,10 @@ Config readDeck(const std::string& path) {
     if (cfg.axisymmetric) checkRadius(r, n, b.shape, b.name);
     if (n["velocity"]) {
       b.velocity = r.vector(n["velocity"], D, dim::velocity, "velocity");
-      if (!(b.velocity.norm() <= kMaxSpeed))
-        r.fail(n["velocity"], "body '" + b.name + "' moves at " + formatNumber(b.velocity.norm()) +
-                                  " m/s; the allowed range is up to " + formatNumber(kMaxSpeed) +
-                                  " m/s");
+      if (!(b.velocity.stableNorm() <= kMaxSpeed))
+        r.fail(n["velocity"],
+               "body '" + b.name + "' moves at " + formatNumber(b.velocity.stableNorm()) +
+                   " m/s; the allowed range is up to " + formatNumber(kMaxSpeed) + " m/s");
     }
     b.internalEnergy =
         r.quantity(n, "internal_energy", dim::specific_energy, Range::nonNegative(), 0.0);

@@ -1,4 +1,4 @@
-# expect: 6:3 faster than light
+# expect: 7:62 moves at 1e+300 m/s
 problem: bad-velocity
 dimension: 2
 end_time: 1 us
