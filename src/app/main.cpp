@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/error.hpp"
+#include "core/range.hpp"
 #include "core/units.hpp"
 #include "io/config.hpp"
 #include "sim/material_test.hpp"
@@ -100,6 +101,12 @@ int main(int argc, char** argv) {
       }
       if (!(cfg.endTime > 0))
         throw shatter::InputError("--end-time must be > 0 s (got " + endTime + ")");
+      if (cfg.outputEvery > 0 && cfg.outputEvery < cfg.endTime / shatter::kMaxFrames)
+        throw shatter::InputError(
+            "--end-time " + endTime + ": with output every " +
+            shatter::formatNumber(cfg.outputEvery) + " s the run writes more than " +
+            shatter::formatNumber(shatter::kMaxFrames) + " frames; choose --end-time <= " +
+            shatter::formatNumber(cfg.outputEvery * shatter::kMaxFrames) + " s");
     }
     shatter::RunOptions opt;
     opt.threads = threads;

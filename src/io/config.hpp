@@ -81,6 +81,7 @@ struct GaugeConfig {
   GaugeType type = GaugeType::Velocity;
   std::vector<int> bodies;  // one body (velocity, body-velocity) or two (interface-velocity)
   Vec3 at = Vec3::Zero();
+  SourceLocation where;
 };
 
 struct SpallConfig {
@@ -96,6 +97,10 @@ struct SizeEstimate {
   double elements = 0;   // FDEM triangles
   double bytes = 0;      // memory of a run
 };
+
+// The most frames an output interval may ask for before the end time: beyond, a run only fills
+// the disk, and an interval far below the time steps never advances its schedule.
+inline constexpr double kMaxFrames = 1e5;
 
 struct Config {
   std::string file, problem, deckText;

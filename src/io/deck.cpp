@@ -20,7 +20,6 @@ namespace shatter {
 
 namespace {
 
-constexpr double kMaxFrames = 1e5;  // frames an output interval may ask for
 // Speeds of bodies and walls: 100 km/s, above the fastest natural impacts (about 72 km/s) and any
 // launcher; faster, the shocked material's sound speed drives the step toward nothing.
 constexpr double kMaxSpeed = 1e5;
@@ -404,6 +403,7 @@ Config readDeck(const std::string& path) {
     for (const auto& kv : gs) {
       GaugeConfig g;
       g.name = kv.first.Scalar();
+      g.where = r.where(kv.first);
       const YAML::Node n = kv.second;
       r.allowKeys(n, {"type", "body", "between", "at"}, "gauge '" + g.name + "'");
       const std::string type = r.text(r.require(n, "type", "gauge"), "gauge type");
@@ -440,8 +440,6 @@ Config readDeck(const std::string& path) {
   if (const auto o = root["output"]) {
     r.allowKeys(o, {"every", "fields"}, "output");
     cfg.outputEvery = r.quantity(o, "every", dim::time, Range::nonNegative(), 0.0);
-    // One frame per interval: beyond 10^5 frames a run only fills the disk, and an interval far
-    // below the time steps never advances its schedule.
     if (cfg.outputEvery > 0 && cfg.outputEvery < cfg.endTime / kMaxFrames) {
       std::ostringstream s;
       s << "output every " << cfg.outputEvery << " s writes more than " << kMaxFrames

@@ -13,8 +13,9 @@
 
 namespace shatter {
 
-// 3: a checksum on every dataset; 4: walls; 5: each SPH particle's viscosity coefficient.
-inline constexpr std::int64_t kCheckpointFormat = 5;
+// 3: a checksum on every dataset; 4: walls; 5: each SPH particle's viscosity coefficient;
+// 6: which bodies each interface gauge reached.
+inline constexpr std::int64_t kCheckpointFormat = 6;
 inline constexpr const char* kCheckpointFile = "state.h5";  // in OUT/checkpoint/
 
 // Writes `path` atomically (the previous checkpoint stays until the new one is complete).

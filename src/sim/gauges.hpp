@@ -4,8 +4,11 @@
 // gauge (VISAR at a window interface) is a kernel-weighted (Shepard) average of the velocity of
 // the points of the two bodies near a point that moves with that velocity. A body-velocity
 // gauge is the mass-weighted mean velocity of all points of its body (momentum / mass),
-// fragments included.
+// fragments included. An interface gauge remembers whether points of both its bodies were ever
+// within a kernel support of its point together; if never, it read one body's velocity or 0,
+// not an interface's, and the run says so (warning()).
 #pragma once
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -23,6 +26,9 @@ struct Gauge {
   std::int64_t pointId = -1;          // velocity gauge
   Vec<Dim> point = Vec<Dim>::Zero();  // interface gauge: current position
   std::vector<double> samples;        // rows of (time, v_0 .. v_{Dim-1})
+  // Interface gauge: bit 0 (1) when a point of the first body was within a kernel support,
+  // bit 1 (2) the second body, bit 2 (4) both in one sample; or-ed over the samples.
+  std::int32_t reached = 0;
 
   static constexpr int kColumns = 1 + Dim;
 
@@ -62,19 +68,40 @@ struct Gauge {
     } else {
       double wsum = 0;
       Vec<Dim> vsum = Vec<Dim>::Zero();
+      std::int32_t near = 0;
       for (const auto& s : sim.solvers()) {
         const auto p = s->points();
         for (std::size_t i = 0; i < p.count; ++i) {
-          if (p.body(i) != config.bodies[0] && p.body(i) != config.bodies[1]) continue;
+          const int side = p.body(i) == config.bodies[0]   ? 0
+                           : p.body(i) == config.bodies[1] ? 1
+                                                           : -1;
+          if (side < 0) continue;
           const double w = kernel.value((p.position(i) - point).norm(), p.h(i)) * p.m(i) / p.rho(i);
+          if (w > 0) near |= 1 << side;
           wsum += w, vsum += w * p.velocity(i);
         }
       }
+      reached |= near == 3 ? 7 : near;
       if (wsum > 0) v = vsum / wsum;
       point += dt * v;
     }
     samples.push_back(sim.time());
     for (int d = 0; d < Dim; ++d) samples.push_back(v[d]);
+  }
+
+  // An interface gauge whose two bodies never had points within a kernel support of its point
+  // in one sample: "file:line:col: gauge 'g' ... " naming what it read instead; empty otherwise.
+  std::string warning(const Config& cfg) const {
+    if (config.type != GaugeType::InterfaceVelocity || samples.empty() || (reached & 4)) return "";
+    const std::string a = cfg.bodies[config.bodies[0]].name, b = cfg.bodies[config.bodies[1]].name;
+    const std::string read = (reached & 1)   ? "the velocity of '" + a + "' alone"
+                             : (reached & 2) ? "the velocity of '" + b + "' alone"
+                                             : "0 throughout";
+    const std::string where = config.where.str();
+    return (where.empty() ? "" : where + ": ") + "interface gauge '" + config.name + "': bodies '" +
+           a + "' and '" + b +
+           "' never both came within a kernel support of its point, so it read " + read +
+           ", not the velocity of an interface";
   }
 };
 

@@ -71,9 +71,9 @@ constexpr double kMaxSteps = 1e9;
 void refuseEndlessRun(double time, double dt, const Config& cfg) {
   const double steps = (cfg.endTime - time) / dt;
   if (steps <= kMaxSteps) return;
-  throw InputError("the run needs about " + formatNumber(steps) + " steps to reach t = " +
-                   formatNumber(cfg.endTime) + " s at the stable step of its initial state, " +
-                   formatNumber(dt) +
+  throw InputError("the run needs about " + formatNumber(steps) +
+                   " steps to reach t = " + formatNumber(cfg.endTime) +
+                   " s at the stable step of its initial state, " + formatNumber(dt) +
                    " s: more than 10^9; a sound speed, modulus or size in the deck is out of "
                    "scale, or end_time is too long");
 }
@@ -188,11 +188,11 @@ int runDim(const Config& cfg, const RunOptions& opt) {
       }
     }
   } catch (const InstabilityError& e) {
-    outcome = {"unstable", e.what(), 3};
+    outcome.status = "unstable", outcome.message = e.what(), outcome.code = 3;
     std::cerr << "\nerror: run unstable: " << outcome.message
               << "\nthe last good checkpoint is kept in " << checkpoint << '\n';
   } catch (const OutputError& e) {
-    outcome = {"output-failed", e.what(), 4};
+    outcome.status = "output-failed", outcome.message = e.what(), outcome.code = 4;
     std::cerr << "\nerror: " << outcome.message << "\nthe last good checkpoint is kept in "
               << checkpoint << '\n';
   }
@@ -200,6 +200,12 @@ int runDim(const Config& cfg, const RunOptions& opt) {
   progress.finish();
   outcome.wallSeconds = progress.wallSeconds();
   outcome.stepsThisSession = sim.steps() - startSteps;
+  if (outcome.code == 0)  // an interrupted run's gauges may still reach their bodies
+    for (const auto& g : rs.gauges)
+      if (auto w = g.warning(cfg); !w.empty()) {
+        std::cerr << "warning: " << w << '\n';
+        outcome.warnings.push_back(std::move(w));
+      }
 
   try {
     if (outcome.code == 0 || outcome.code == 130)

@@ -62,6 +62,7 @@ struct RunState {
       out.putScalar<std::int64_t>(key + "/point_id", g.pointId);
       out.put(key + "/point", std::vector<Vec<Dim>>{g.point});
       out.put(key + "/samples", g.samples);
+      out.putScalar<std::int32_t>(key + "/reached", g.reached);
     }
   }
   // Restores what save() wrote; refuses histories that do not fit together (a row cut short,
@@ -100,6 +101,8 @@ struct RunState {
       g.point = single<Vec<Dim>>(in, key + "/point");
       in.get(key + "/samples", g.samples);
       checkRows(in, key + "/samples", g.samples, Gauge<Dim>::kColumns);
+      g.reached = in.getScalar<std::int32_t>(key + "/reached");
+      if (g.reached < 0 || g.reached > 7) in.refuse("dataset '" + key + "/reached' is not 0 to 7");
     }
   }
 

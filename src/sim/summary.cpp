@@ -99,7 +99,9 @@ nlohmann::ordered_json makeSummary(const Config& cfg, const Simulation<Dim>& sim
   j["problem"] = cfg.problem;
   j["status"] = outcome.status;
   if (!outcome.message.empty()) j["message"] = outcome.message;
-  if (!cfg.warnings.empty()) j["warnings"] = cfg.warnings;
+  std::vector<std::string> warnings = cfg.warnings;
+  warnings.insert(warnings.end(), outcome.warnings.begin(), outcome.warnings.end());
+  if (!warnings.empty()) j["warnings"] = warnings;
   j["version"] = SHATTER_VERSION;
   j["deck"] = cfg.file;
   j["deck_hash"] = cfg.deckHash();

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "io/config.hpp"
 #include "sim/run_state.hpp"
@@ -17,6 +18,7 @@ struct RunOutcome {
   int code = 0;
   double wallSeconds = 0;
   long stepsThisSession = 0;
+  std::vector<std::string> warnings;  // found during the run (the deck's are in Config)
 };
 
 template <int Dim>
