@@ -13,10 +13,30 @@ std::string formatDuration(double s) {
   o.precision(3);
   if (s < 120)
     o << s << " s";
-  else
+  else if (s < 2 * 3600)
     o << s / 60 << " min";
+  else if (s < 2 * 86400)
+    o << s / 3600 << " h";
+  else
+    o << s / 86400 << " days";
   return o.str();
 }
+
+namespace {
+
+// Simulated times in the unit of the end time: ns, us, ms or s.
+struct TimeUnit {
+  double scale;
+  const char* name;
+};
+TimeUnit timeUnit(double endTime) {
+  if (endTime < 1e-6) return {1e9, "ns"};
+  if (endTime < 1e-3) return {1e6, "us"};
+  if (endTime < 1) return {1e3, "ms"};
+  return {1, "s"};
+}
+
+}  // namespace
 
 Progress::Progress(double endTime, long startSteps)
     : endTime_(endTime),
@@ -35,8 +55,9 @@ void Progress::update(double time, double dt, long steps) {
   const double wall = std::chrono::duration<double>(now - start_).count();
   const double rate = (steps - startSteps_) / wall;
   const double eta = (endTime_ - time) / dt / rate;
-  std::fprintf(stderr, "%st = %.4g us / %.4g us  step %ld  %.0f steps/s  ETA %s%s",
-               tty_ ? "\r" : "", time * 1e6, endTime_ * 1e6, steps, rate,
+  const TimeUnit u = timeUnit(endTime_);
+  std::fprintf(stderr, "%st = %.4g %s / %.4g %s  step %ld  %.0f steps/s  ETA %s%s",
+               tty_ ? "\r" : "", time * u.scale, u.name, endTime_ * u.scale, u.name, steps, rate,
                formatDuration(eta).c_str(), tty_ ? "   " : "\n");
   last_ = now;
 }
