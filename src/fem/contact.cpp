@@ -136,7 +136,7 @@ void Solver::findContacts(double dt) {
   for (const Contact& c : nodeContact_) {
     if (c.node < 0) continue;
     const auto& t = surfaceTri_[c.tri];
-    const double k = contactStiffness_[c.node];
+    const double k = contactStiffness_[c.node] * contactSoftening_[nodeBody_[c.node]];
     Vec3 f = k * c.depth * c.normal;
     // Coulomb friction against the node's sliding over the face (the relative velocity at the
     // projection), no more than stops that sliding within the step: the force f on the node

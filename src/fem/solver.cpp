@@ -124,6 +124,20 @@ void Solver::finalise(std::int64_t firstId) {
   for (std::size_t n = 0; n < nn; ++n)
     contactStiffness_[n] =
         options_.contactPenalty * youngs_[material_[entries_[offsets_[n]] / 8]] * nodeSize_[n];
+  // Between bodies a node's spring is that of the softer side: its own Young's modulus, or the
+  // stiffest other body's where that is lower (a steel node pressing into concrete is held by
+  // the concrete). A rigid wall holds the node with its own.
+  const int nb = bodies.empty() ? 0 : *std::max_element(bodies.begin(), bodies.end()) + 1;
+  std::vector<double> bodyE(static_cast<std::size_t>(nb), 0.0);
+  for (std::size_t e = 0; e < ne; ++e)
+    bodyE[body_[e]] = std::max(bodyE[body_[e]], youngs_[material_[e]]);
+  contactSoftening_.assign(static_cast<std::size_t>(nb), 1.0);
+  for (int a = 0; a < nb; ++a) {
+    double other = 0;
+    for (int b = 0; b < nb; ++b)
+      if (b != a) other = std::max(other, bodyE[b]);
+    if (bodyE[a] > 0 && other > 0) contactSoftening_[a] = std::min(1.0, other / bodyE[a]);
+  }
 }
 
 void Solver::initialise() {
@@ -390,9 +404,11 @@ double Solver::stableStep() const {
       if (eroded_[e]) continue;
       double spring = 0;
       for (const int a : hex_[e])
-        spring = std::max(spring, (std::max(bodies * contactStiffness_[a], contactRow_[a]) +
-                                   (walls ? wallRow_[a] : 0.0)) /
-                                      m_[a]);
+        spring = std::max(spring,
+                          (std::max(bodies * contactStiffness_[a] * contactSoftening_[nodeBody_[a]],
+                                    contactRow_[a]) +
+                           (walls ? wallRow_[a] : 0.0)) /
+                              m_[a]);
       const double w = 2 / dtElement_[e];
       dt = std::min(dt, 2 / std::sqrt(w * w + spring));
     }

@@ -36,7 +36,8 @@
 // - Contact between bodies: a surface node (of an exposed face of a live element) behind a
 //   surface triangle of another body (each exposed quad split in two), within half an element
 //   size and inside the triangle, is pushed out along the triangle's normal by
-//   contact_penalty E h d (d the depth, h the node's element size); the reaction goes to the
+//   contact_penalty E h d (d the depth, h the node's element size, E the softer side's: the
+//   node's own or, where lower, that of the stiffest other body); the reaction goes to the
 //   triangle's nodes with the projection's barycentric weights, so momentum is conserved to
 //   round-off. A contact counts only if the node came through that face: at the start of the
 //   step it was in front of it, or no deeper than its contact then. The candidates come from a cell
@@ -173,9 +174,12 @@ class Solver final : public BodySolver<3> {
   std::vector<Contact> nodeContact_;
   std::vector<Vec3> fContact_, fContactOld_, dx_;  // contact forces now and before; dt v
   std::vector<double> contactStiffness_;           // contact_penalty E h per node, N/m
-  std::vector<double> contactRow_;                 // Gershgorin row sum of the contacts, N/m
-  std::vector<double> previousDepth_;              // each node's contact depth last step, m
-  double contactWork_ = 0;                         // work done on the contact springs, J
+  // Per body: the factor min(1, E of the stiffest other body / its own E) on its nodes' springs
+  // against other bodies (walls use contactStiffness_ as it is).
+  std::vector<double> contactSoftening_;
+  std::vector<double> contactRow_;     // Gershgorin row sum of the contacts, N/m
+  std::vector<double> previousDepth_;  // each node's contact depth last step, m
+  double contactWork_ = 0;             // work done on the contact springs, J
   std::size_t contacts_ = 0;
 
   // Stonewalls.

@@ -452,17 +452,21 @@ TEST(Fem, PrincipalStrainErosionDeletesTheElementWhenItPassesTheCriterion) {
 // hourglass + contact work) closes within 1 % at contact_penalty 0.1; the error of a penalty
 // contact is made where a contact starts inside a step (the spring takes up the depth reached by
 // then at once), so it grows with the penalty: printed for 0.1, 1 (the default) and 10.
-double twoBlockImpact(double penalty, double& worstMomentum, double vFinal[2]) {
+// The blocks may be of other materials (`left`, `right`; default aluminium); `steps` counts the
+// steps.
+double twoBlockImpact(double penalty, double& worstMomentum, double vFinal[2],
+                      const Material& right = elastic(2700, 70e9, 0.33), long* steps = nullptr,
+                      const Material& left = elastic(2700, 70e9, 0.33)) {
   const double size = 1e-3, v0 = 20;
   Options o;
   o.linearViscosity = o.quadraticViscosity = 0;  // elastic: no bulk viscosity
   o.contactPenalty = penalty;
-  Solver s(o, {elastic(2700, 70e9, 0.33)}, {"left", "right"});
+  Solver s(o, {left, right}, {"left", "right"});
   // A gap of a tenth of an element between them; the right block is narrower (its edges land on
   // the left block's face).
   s.addBody(boxMesh(Vec3(-6e-3, 0, 0), Vec3(-0.05e-3, 4e-3, 4e-3), size), 0, 0, Vec3(v0, 0, 0), 0,
             size);
-  s.addBody(boxMesh(Vec3(0.05e-3, 0.5e-3, 0.5e-3), Vec3(6.05e-3, 3.5e-3, 3.5e-3), size), 1, 0,
+  s.addBody(boxMesh(Vec3(0.05e-3, 0.5e-3, 0.5e-3), Vec3(6.05e-3, 3.5e-3, 3.5e-3), size), 1, 1,
             Vec3(-v0, 0, 0), 0, size);
   s.finalise(0);
   s.initialise();
@@ -471,8 +475,10 @@ double twoBlockImpact(double penalty, double& worstMomentum, double vFinal[2]) {
   double t = 0, worstEnergy = 0, most = 0;
   worstMomentum = 0;
   // The pulse crosses each 6 mm block and back in about 2 x 6 mm / 5 km/s = 2.4 us; run 6 us.
+  long count = 0;
   while (t < 6e-6) {
     step(s, t, s.stableStep());
+    ++count;
     const EnergyTerms e = s.energy();
     worstMomentum = std::max(worstMomentum, (e.momentum - e0.momentum).norm() / e0.momentumScale);
     worstEnergy = std::max(worstEnergy, std::abs(e.total() - e0.total()) / e0.total());
@@ -490,6 +496,7 @@ double twoBlockImpact(double penalty, double& worstMomentum, double vFinal[2]) {
       "two-block impact, contact_penalty %g: up to %.0f contacts, momentum error %.1e, "
       "energy error %.2e, final velocities %.2f and %.2f m/s (from %+.0f, %+.0f)\n",
       penalty, most, worstMomentum, worstEnergy, vFinal[0], vFinal[1], v0, -v0);
+  if (steps) *steps = count;
   return worstEnergy;
 }
 
@@ -506,6 +513,32 @@ TEST(Fem, ElasticImpactOfTwoBodiesConservesMomentumAndEnergy) {
   EXPECT_LT(momentum, 1e-12);
   EXPECT_LT(soft, standard);
   EXPECT_LT(standard, stiff);
+}
+
+// Bodies of unequal stiffness: an aluminium block meets one of aluminium's density and three
+// times its E (sound speed sqrt 3 c). Stiff on stiff, every frequency is sqrt 3 x aluminium's (the
+// penalty is E h), so the pair takes sqrt 3 x the steps of aluminium on aluminium. A node's spring
+// against another body is that of the softer side, so on aluminium the stiff block's nodes are
+// held by aluminium's E h and its elements' frequency falls: fewer steps than stiff on stiff
+// (springs of the node's own E would step exactly as stiff on stiff). Momentum and energy close
+// as between equal bodies (penalty 0.1, as above).
+TEST(Fem, ContactBetweenUnequalBodiesTakesTheSofterSpring) {
+  double momentum, v[2];
+  long equal = 0, unequal = 0, stiff = 0;
+  twoBlockImpact(0.1, momentum, v, elastic(2700, 70e9, 0.33), &equal);
+  const double error = twoBlockImpact(0.1, momentum, v, elastic(2700, 210e9, 0.33), &unequal);
+  const double u = momentum, vl = v[0], vr = v[1];
+  twoBlockImpact(0.1, momentum, v, elastic(2700, 210e9, 0.33), &stiff, elastic(2700, 210e9, 0.33));
+  std::printf(
+      "steps to 6 us: %ld (aluminium on aluminium), %ld (on the stiff block), %ld (stiff "
+      "on stiff)\n",
+      equal, unequal, stiff);
+  EXPECT_NEAR(static_cast<double>(stiff) / equal, std::sqrt(3.0), 2.0 / equal);
+  EXPECT_LT(unequal, stiff);
+  EXPECT_LT(u, 1e-12);
+  EXPECT_LT(error, 0.01);
+  EXPECT_LT(vl, 0);  // both rebounded
+  EXPECT_GT(vr, 0);
 }
 
 // An elastic block (Poisson ratio 0, so that it is a 1D rod) at 20 m/s onto a standing
