@@ -1,8 +1,8 @@
 # The copper Taylor bar of examples/taylor-bar-copper-fem-3d-quarter.yaml (hex8, Johnson-Cook,
 # 190 m/s) striking a deformable 4340 steel anvil instead of a rigid wall: two FEM bodies that
 # meet through penalty contact. A quarter model (symmetry planes x = 0 and y = 0 clip both
-# bodies); the anvil's base is fixed. The bar starts 0.1 mm above the anvil. It ends 18.2 mm long
-# (17.3 mm on a rigid wall), the anvil dented 0.86 mm. About 45 seconds on
+# bodies); the anvil's base is fixed. The bar starts 0.1 mm above the anvil. It ends 18.33 mm long
+# (17.3 mm on a rigid wall), the anvil's top face pressed down by up to 0.074 mm. About 70 seconds on
 # 2 cores:
 #   build/shatter run examples/taylor-bar-copper-fem-on-steel-anvil.yaml
 problem: taylor-bar-copper-fem-on-steel-anvil
