@@ -48,7 +48,7 @@ struct Result {
 
 Result run(const Config& cfg, int threads, int steps) {
   omp_set_num_threads(threads);
-  auto solver = fem::buildSolver(cfg, {0}, 0);
+  auto solver = fem::buildSolver<3>(cfg, {0}, 0);
   solver->initialise();
   double t = 0;
   auto step = [&] {

@@ -3,56 +3,86 @@
 
 namespace shatter::fem {
 
-HexMesh meshBody(const Config& cfg, const BodyConfig& b) {
+namespace {
+
+Vec2 head2(const Vec3& v) {
+  return Vec2(v.x(), v.y());
+}
+
+}  // namespace
+
+template <int Dim>
+FeMesh<Dim> meshBody(const Config& cfg, const BodyConfig& b) {
   const std::string what = "body '" + b.name + "'";
   const Material& mat = cfg.materials[b.material];
   if (mat.isExplosive()) throw InputError(what + ": an explosive cannot be an FEM body", b.where);
   if (mat.shearModulus() <= 0)
     throw InputError(what + ": an FEM body needs a solid with a shear modulus", b.where);
-  HexMesh mesh;
+  FeMesh<Dim> mesh;
   if (const auto* box = std::get_if<BoxSpec>(&b.shape)) {
-    mesh = boxMesh(box->lo, box->hi, b.resolution);
+    if constexpr (Dim == 3)
+      mesh = boxMesh(box->lo, box->hi, b.resolution);
+    else
+      mesh = rectangleMesh(head2(box->lo), head2(box->hi), b.resolution);
   } else if (const auto* cyl = std::get_if<CylinderSpec>(&b.shape)) {
-    mesh = cylinderMesh(cyl->base, cyl->axis, cyl->radius, cyl->length, b.resolution);
+    if constexpr (Dim == 3)
+      mesh = cylinderMesh(cyl->base, cyl->axis, cyl->radius, cyl->length, b.resolution);
+    else
+      mesh = stripMesh(head2(cyl->base), head2(cyl->axis), cyl->radius, cyl->length, b.resolution);
   } else {
     const auto& sphere = std::get<SphereSpec>(b.shape);
     if (sphere.innerRadius > 0)
       throw InputError(what +
-                           ": an FEM body is a box, a cylinder or a solid sphere (hex8 meshes); "
-                           "a hollow sphere is not meshed yet",
+                           ": an FEM body is a box, a cylinder or a solid sphere (hex8 or quad4 "
+                           "meshes); a hollow sphere or ring is not meshed yet",
                        b.where);
-    mesh = sphereMesh(sphere.center, sphere.radius, b.resolution);
+    if constexpr (Dim == 3)
+      mesh = sphereMesh(sphere.center, sphere.radius, b.resolution);
+    else
+      mesh = discMesh(head2(sphere.center), sphere.radius, b.resolution);
   }
   // Clip to the material side of each plane: the side holding most of the elements.
   for (const auto& bc : cfg.boundaries) {
     std::size_t above = 0;
-    for (const auto& h : mesh.hexes) {
+    for (const auto& h : mesh.elements) {
       double c = 0;
       for (const int a : h) c += mesh.nodes[a][bc.axis];
-      above += c / 8 > bc.position;
+      above += c / static_cast<double>(h.size()) > bc.position;
     }
-    const int side = 2 * above >= mesh.hexes.size() ? 1 : -1;
-    clipMesh(mesh, bc.axis, bc.position, side, b.resolution, what, bc.where);
+    const int side = 2 * above >= mesh.elements.size() ? 1 : -1;
+    clipMesh<Dim>(mesh, bc.axis, bc.position, side, b.resolution, what, bc.where);
   }
-  checkHexMesh(mesh, what, b.where);
+  checkMesh<Dim>(mesh, what, b.where);
   return mesh;
 }
 
-std::unique_ptr<Solver> buildSolver(const Config& cfg, const std::vector<int>& bodies,
-                                    std::int64_t firstId) {
-  const BodyConfig& first = cfg.bodies[bodies.front()];
-  if (cfg.dimension != 3)
-    throw InputError("solver fem runs in 3D (hex8 elements): the deck needs dimension: 3",
-                     first.where);
+void checkBodyMesh(const Config& cfg, const BodyConfig& b) {
+  if (cfg.dimension == 3)
+    meshBody<3>(cfg, b);
+  else if (cfg.dimension == 2)
+    meshBody<2>(cfg, b);
+  else
+    throw InputError(
+        "solver fem runs in 2D (quad4, plane strain or axisymmetric) or 3D (hex8): "
+        "the deck needs dimension: 2, axisymmetric or 3",
+        b.where);
+}
+
+template <int Dim>
+std::unique_ptr<Solver<Dim>> buildSolver(const Config& cfg, const std::vector<int>& bodies,
+                                         std::int64_t firstId) {
   std::vector<std::string> names;
   for (const auto& b : cfg.bodies) names.push_back(b.name);
-  auto solver = std::make_unique<Solver>(cfg.fem, cfg.materials, names);
+  Options options = cfg.fem;
+  options.axisymmetric = cfg.axisymmetric;
+  auto solver = std::make_unique<Solver<Dim>>(options, cfg.materials, names);
   std::vector<std::size_t> above(cfg.boundaries.size(), 0);
   std::size_t nodes = 0;
   for (const int bi : bodies) {
     const BodyConfig& b = cfg.bodies[bi];
-    const HexMesh mesh = meshBody(cfg, b);
-    solver->addBody(mesh, bi, b.material, b.velocity, b.internalEnergy, b.resolution);
+    const FeMesh<Dim> mesh = meshBody<Dim>(cfg, b);
+    solver->addBody(mesh, bi, b.material, b.velocity.template head<Dim>(), b.internalEnergy,
+                    b.resolution);
     for (std::size_t k = 0; k < cfg.boundaries.size(); ++k)
       for (const auto& x : mesh.nodes)
         above[k] += x[cfg.boundaries[k].axis] > cfg.boundaries[k].position;
@@ -69,5 +99,12 @@ std::unique_ptr<Solver> buildSolver(const Config& cfg, const std::vector<int>& b
   solver->finalise(firstId);
   return solver;
 }
+
+template QuadMesh meshBody<2>(const Config&, const BodyConfig&);
+template HexMesh meshBody<3>(const Config&, const BodyConfig&);
+template std::unique_ptr<Solver<2>> buildSolver<2>(const Config&, const std::vector<int>&,
+                                                   std::int64_t);
+template std::unique_ptr<Solver<3>> buildSolver<3>(const Config&, const std::vector<int>&,
+                                                   std::int64_t);
 
 }  // namespace shatter::fem

@@ -11,30 +11,47 @@ namespace shatter::fem {
 
 namespace {
 
-// The faces of a hexahedron with outward normals (counter-clockwise seen from outside).
-constexpr int kFace[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                             {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-
 // Cell key of a point: 21 bits per axis, offset to unsigned and clamped (a body that far out is
 // not in contact with anything near the others anyway).
-inline std::uint64_t cellKey(long ix, long iy, long iz) {
+inline std::uint64_t cellKey(long ix, long iy, long iz = 0) {
   auto c = [](long i) {
     return static_cast<std::uint64_t>(std::clamp(i, -(1L << 20), (1L << 20) - 1) + (1L << 20));
   };
   return c(ix) << 42 | c(iy) << 21 | c(iz);
 }
 
+// The cell of a point, of side `cell`.
+template <int Dim>
+std::array<long, 3> cellOf(const Vec<Dim>& p, double cell) {
+  std::array<long, 3> c{0, 0, 0};
+  for (int d = 0; d < Dim; ++d) c[d] = std::lround(std::floor(p[d] / cell));
+  return c;
+}
+
+// The unit normal of a facet (3D: (b - a) x (c - a), 2D: perp(b - a)) before normalising, and
+// its measure (twice the triangle's area, the segment's length).
+inline Vec3 facetNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return (b - a).cross(c - a);
+}
+inline Vec2 facetNormal(const Vec2& a, const Vec2& b) {
+  return Element<2>::perp(b - a);
+}
+
 }  // namespace
 
-void Solver::refreshSurface() {
-  // A face of a live element that no other live element shares is a surface face; each quad
-  // becomes two triangles (a, b, c) and (a, c, d) with its outward orientation.
-  std::map<std::array<int, 4>, std::pair<int, std::array<int, 4>>> faces;  // sorted -> count, quad
+template <int Dim>
+void Solver<Dim>::refreshSurface() {
+  // A face of a live element that no other live element shares is a surface face; in 3D each
+  // quad becomes two triangles (a, b, c) and (a, c, d) with its outward orientation, in 2D an
+  // edge is a segment.
+  constexpr int kF = Element<Dim>::kFacetNodes;
+  std::map<std::array<int, kF>, std::pair<int, std::array<int, kF>>> faces;  // sorted -> count
   for (std::size_t e = 0; e < hex_.size(); ++e) {
     if (eroded_[e]) continue;
-    for (const auto& f : kFace) {
-      std::array<int, 4> q{hex_[e][f[0]], hex_[e][f[1]], hex_[e][f[2]], hex_[e][f[3]]};
-      std::array<int, 4> key = q;
+    for (const auto& f : Element<Dim>::kFacet) {
+      std::array<int, kF> q;
+      for (int j = 0; j < kF; ++j) q[j] = hex_[e][f[j]];
+      std::array<int, kF> key = q;
       std::sort(key.begin(), key.end());
       auto [it, fresh] = faces.try_emplace(key, 0, q);
       ++it->second.first;
@@ -45,8 +62,12 @@ void Solver::refreshSurface() {
   for (const auto& [key, entry] : faces) {
     if (entry.first != 1) continue;
     const auto& q = entry.second;
-    surfaceTri_.push_back({q[0], q[1], q[2]});
-    surfaceTri_.push_back({q[0], q[2], q[3]});
+    if constexpr (Dim == 3) {
+      surfaceTri_.push_back({q[0], q[1], q[2]});
+      surfaceTri_.push_back({q[0], q[2], q[3]});
+    } else {
+      surfaceTri_.push_back({q[0], q[1]});
+    }
     for (const int n : q) surfaceNode_[n] = 1;
   }
   surfaceNodes_.clear();
@@ -55,26 +76,29 @@ void Solver::refreshSurface() {
   surfaceDirty_ = false;
 }
 
-void Solver::findContacts(double dt) {
+template <int Dim>
+void Solver<Dim>::findContacts(double dt) {
   if (!contactActive_) return;
   if (surfaceDirty_) refreshSurface();
-  // Cells as large as the largest surface triangle plus the deepest penetration looked for, so
-  // a node's 27 cells hold every triangle it can be inside of.
+  // Cells as large as the largest surface facet plus the deepest penetration looked for, so
+  // a node's 3^Dim cells hold every facet it can be inside of.
+  constexpr int kT = Dim;  // nodes of a facet: a triangle in 3D, a segment in 2D
+  auto centre = [&](const auto& t) {
+    V c = V::Zero();
+    for (const int a : t) c += x_[a];
+    return V(c / double(kT));
+  };
   double extent = 0;
   for (const auto& t : surfaceTri_) {
-    const Vec3 c = (x_[t[0]] + x_[t[1]] + x_[t[2]]) / 3.0;
+    const V c = centre(t);
     for (const int a : t) extent = std::max(extent, (x_[a] - c).norm());
   }
   const double depthMax = 0.5 * maxSize_;
   const double cell = extent + depthMax;
   cellTris_.resize(surfaceTri_.size());
   for (std::size_t k = 0; k < surfaceTri_.size(); ++k) {
-    const auto& t = surfaceTri_[k];
-    const Vec3 c = (x_[t[0]] + x_[t[1]] + x_[t[2]]) / 3.0;
-    cellTris_[k] = {
-        cellKey(std::lround(std::floor(c.x() / cell)), std::lround(std::floor(c.y() / cell)),
-                std::lround(std::floor(c.z() / cell))),
-        static_cast<std::int32_t>(k)};
+    const auto ck = cellOf<Dim>(centre(surfaceTri_[k]), cell);
+    cellTris_[k] = {cellKey(ck[0], ck[1], ck[2]), static_cast<std::int32_t>(k)};
   }
   std::sort(cellTris_.begin(), cellTris_.end());
   const auto ns = static_cast<std::int64_t>(surfaceNodes_.size());
@@ -82,23 +106,26 @@ void Solver::findContacts(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < ns; ++k) {
     const int n = surfaceNodes_[k];
-    const Vec3& p = x_[n];
-    const long ix = std::lround(std::floor(p.x() / cell)),
-               iy = std::lround(std::floor(p.y() / cell)),
-               iz = std::lround(std::floor(p.z() / cell));
+    const V& p = x_[n];
+    const auto [ix, iy, iz] = cellOf<Dim>(p, cell);
     Contact best;
     double bestDepth = std::numeric_limits<double>::infinity();
+    const long zRange = Dim == 3 ? 1 : 0;
     for (long dx = -1; dx <= 1; ++dx)
       for (long dy = -1; dy <= 1; ++dy)
-        for (long dz = -1; dz <= 1; ++dz) {
+        for (long dz = -zRange; dz <= zRange; ++dz) {
           const std::uint64_t key = cellKey(ix + dx, iy + dy, iz + dz);
           auto it = std::lower_bound(cellTris_.begin(), cellTris_.end(),
                                      std::pair<std::uint64_t, std::int32_t>{key, -1});
           for (; it != cellTris_.end() && it->first == key; ++it) {
             const auto& t = surfaceTri_[it->second];
             if (nodeBody_[t[0]] == nodeBody_[n]) continue;  // no self-contact yet
-            const Vec3 &a = x_[t[0]], &b = x_[t[1]], &c = x_[t[2]];
-            Vec3 normal = (b - a).cross(c - a);
+            const V& a = x_[t[0]];
+            V normal;
+            if constexpr (Dim == 3)
+              normal = facetNormal(a, x_[t[1]], x_[t[2]]);
+            else
+              normal = facetNormal(a, x_[t[1]]);
             const double twiceArea = normal.norm();
             if (!(twiceArea > 0)) continue;
             normal /= twiceArea;
@@ -111,14 +138,32 @@ void Solver::findContacts(double dt) {
             const double before = ((p - dx_[n]) - (a - dx_[t[0]])).dot(normal);
             if (before < -(previousDepth_[n] + 0.01 * nodeSize_[n])) continue;
             // Barycentric coordinates of the projection.
-            const Vec3 q = p - d * normal;
-            const double wa = (b - q).cross(c - q).dot(normal) / twiceArea;
-            const double wb = (c - q).cross(a - q).dot(normal) / twiceArea;
-            const double wc = 1 - wa - wb;
+            const V q = p - d * normal;
+            V w;
+            if constexpr (Dim == 3) {
+              const Vec3 &b = x_[t[1]], &c = x_[t[2]];
+              const double wa = (b - q).cross(c - q).dot(normal) / twiceArea;
+              const double wb = (c - q).cross(a - q).dot(normal) / twiceArea;
+              w = Vec3(wa, wb, 1 - wa - wb);
+            } else {
+              const double wb = (q - a).dot(x_[t[1]] - a) / (twiceArea * twiceArea);
+              w = Vec2(1 - wb, wb);
+            }
             constexpr double kTol = -1e-9;
-            if (wa < kTol || wb < kTol || wc < kTol) continue;
+            if ((w.array() < kTol).any()) {
+              // Outside the facet. A node on a symmetry plane (or the axis) whose projection
+              // crosses that plane past an edge of the facet lying on it is on the mirror image
+              // of the facet: the weights are clamped to the edge.
+              if (!constraint_[n] || (w.array() < -1.0).any()) continue;
+              std::uint8_t shared = constraint_[n];
+              for (int j = 0; j < kT; ++j)
+                if (w[j] >= kTol) shared &= constraint_[t[j]];
+              if (!shared) continue;
+              w = w.cwiseMax(0.0);
+              w /= w.sum();
+            }
             bestDepth = -d;
-            best = {n, it->second, Vec3(wa, wb, wc), normal, -d};
+            best = {n, it->second, w, normal, -d};
           }
         }
     nodeContact_[k] = best;
@@ -128,7 +173,7 @@ void Solver::findContacts(double dt) {
     if (c.node >= 0) previousDepth_[c.node] = c.depth;
   // Forces in node order (a fixed order on any number of threads).
   std::swap(fContact_, fContactOld_);
-  std::fill(fContact_.begin(), fContact_.end(), Vec3::Zero());
+  std::fill(fContact_.begin(), fContact_.end(), V::Zero());
   contacts_ = 0;
   // Gershgorin row sums of the springs' stiffness: a contact k (1, -w_a, -w_b, -w_c) (x) (...)
   // adds 2 k to its node's row and 2 k w to each face node's (sum w = 1); the time step uses them.
@@ -137,20 +182,20 @@ void Solver::findContacts(double dt) {
     if (c.node < 0) continue;
     const auto& t = surfaceTri_[c.tri];
     const double k = contactStiffness_[c.node] * contactSoftening_[nodeBody_[c.node]];
-    Vec3 f = k * c.depth * c.normal;
+    V f = k * c.depth * c.normal;
     // Coulomb friction against the node's sliding over the face (the relative velocity at the
     // projection), no more than stops that sliding within the step: the force f on the node
     // and -w f on the face change the sliding speed by dt f (1 / m_n + sum w_j^2 / m_j).
     if (options_.contactFriction > 0) {
-      Vec3 rel = v_[c.node];
-      for (int j = 0; j < 3; ++j) rel -= c.weight[j] * v_[t[j]];
-      const Vec3 slide = rel - rel.dot(c.normal) * c.normal;
+      V rel = v_[c.node];
+      for (int j = 0; j < kT; ++j) rel -= c.weight[j] * v_[t[j]];
+      const V slide = rel - rel.dot(c.normal) * c.normal;
       const double speed = slide.norm();
       if (speed > 0) {
         double ft = options_.contactFriction * k * c.depth;
         if (dt > 0) {
           double compliance = 1 / m_[c.node];
-          for (int j = 0; j < 3; ++j) compliance += c.weight[j] * c.weight[j] / m_[t[j]];
+          for (int j = 0; j < kT; ++j) compliance += c.weight[j] * c.weight[j] / m_[t[j]];
           ft = std::min(ft, speed / (dt * compliance));
         }
         f -= ft / speed * slide;
@@ -158,7 +203,7 @@ void Solver::findContacts(double dt) {
     }
     fContact_[c.node] += f;
     contactRow_[c.node] += 2 * k;
-    for (int j = 0; j < 3; ++j) {
+    for (int j = 0; j < kT; ++j) {
       fContact_[t[j]] -= c.weight[j] * f;
       contactRow_[t[j]] += 2 * k * c.weight[j];
     }
@@ -166,7 +211,8 @@ void Solver::findContacts(double dt) {
   }
 }
 
-void Solver::findWalls(double time, double dt) {
+template <int Dim>
+void Solver<Dim>::findWalls(double time, double dt) {
   if (walls_.empty()) return;
   // Node order, one thread: the same forces and sums on any number of threads.
   std::swap(fWall_, fWallOld_);
@@ -186,7 +232,7 @@ void Solver::findWalls(double time, double dt) {
       fWall_[n][wall.axis] += wall.side * push;
       wallForceNow_[w] += push;
       if (wall.friction > 0) {
-        Vec3 slide = v_[n];  // the wall moves along its normal only
+        V slide = v_[n];  // the wall moves along its normal only
         slide[wall.axis] = 0;
         const double speed = slide.norm();
         if (speed == 0) continue;
@@ -197,5 +243,12 @@ void Solver::findWalls(double time, double dt) {
     }
   }
 }
+
+template void Solver<2>::refreshSurface();
+template void Solver<3>::refreshSurface();
+template void Solver<2>::findContacts(double);
+template void Solver<3>::findContacts(double);
+template void Solver<2>::findWalls(double, double);
+template void Solver<3>::findWalls(double, double);
 
 }  // namespace shatter::fem

@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "fem/hex8.hpp"
+
 namespace shatter::fem {
 
 namespace {
@@ -14,9 +16,11 @@ int divisions(double extent, double size) {
   return std::max(1, static_cast<int>(std::ceil(extent / size - 1e-9)));
 }
 
-// Natural coordinates of the nodes in VTK order.
-constexpr int kSign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
-                             {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+// Natural coordinates of node a in VTK order (the quadrilateral's are the hexahedron's first
+// four).
+int sign(int a, int d) {
+  return hex8::kSign[a][d];
+}
 
 std::array<int, 8> hexOf(int i, int j, int k, int nx, int ny, auto index) {
   (void)nx, (void)ny;
@@ -30,40 +34,10 @@ std::array<int, 8> hexOf(int i, int j, int k, int nx, int ny, auto index) {
           index(i, j + 1, k + 1)};
 }
 
-}  // namespace
-
-HexMesh boxMesh(const Vec3& lo, const Vec3& hi, double size) {
-  const int nx = divisions(hi.x() - lo.x(), size), ny = divisions(hi.y() - lo.y(), size),
-            nz = divisions(hi.z() - lo.z(), size);
-  HexMesh m;
-  m.nodes.reserve(static_cast<std::size_t>(nx + 1) * (ny + 1) * (nz + 1));
-  for (int k = 0; k <= nz; ++k)
-    for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i)
-        m.nodes.emplace_back(lo.x() + (hi.x() - lo.x()) * i / nx,
-                             lo.y() + (hi.y() - lo.y()) * j / ny,
-                             lo.z() + (hi.z() - lo.z()) * k / nz);
-  auto index = [&](int i, int j, int k) { return i + (nx + 1) * (j + (ny + 1) * k); };
-  m.hexes.reserve(static_cast<std::size_t>(nx) * ny * nz);
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) m.hexes.push_back(hexOf(i, j, k, nx, ny, index));
-  return m;
-}
-
-HexMesh cylinderMesh(const Vec3& base, const Vec3& axis, double radius, double length,
-                     double size) {
-  const Vec3 e3 = axis.normalized();
-  // e1 along the global axis most nearly normal to the cylinder's, e2 = e3 x e1.
-  int ref = 0;
-  for (int d = 1; d < 3; ++d)
-    if (std::abs(e3[d]) < std::abs(e3[ref])) ref = d;
-  Vec3 e1 = Vec3::Unit(ref) - e3[ref] * e3;
-  e1.normalize();
-  const Vec3 e2 = e3.cross(e1);
-  const int m = divisions(radius, size), n = 2 * m, nz = divisions(length, size);
-  // The cross-section: parameter (u, w) in [-1, 1]^2; |(u, w)|_inf <= 1/2 is the inner square of
-  // half-width radius / 2, beyond it each point blends from the inner square to the circle.
+// The O-grid of a circle, (n + 1)^2 points: parameter (u, w) in [-1, 1]^2; |(u, w)|_inf <= 1/2
+// is the inner square of half-width radius / 2, beyond it each point blends from the inner square
+// to the circle.
+std::vector<Eigen::Vector2d> oGridSection(double radius, int n) {
   std::vector<Eigen::Vector2d> section;
   section.reserve(static_cast<std::size_t>(n + 1) * (n + 1));
   for (int j = 0; j <= n; ++j)
@@ -80,16 +54,52 @@ HexMesh cylinderMesh(const Vec3& base, const Vec3& axis, double radius, double l
       const double t = (rInf - 0.5) / 0.5;
       section.push_back((1 - t) * onSquare + t * onCircle);
     }
+  return section;
+}
+
+}  // namespace
+
+HexMesh boxMesh(const Vec3& lo, const Vec3& hi, double size) {
+  const int nx = divisions(hi.x() - lo.x(), size), ny = divisions(hi.y() - lo.y(), size),
+            nz = divisions(hi.z() - lo.z(), size);
+  HexMesh m;
+  m.nodes.reserve(static_cast<std::size_t>(nx + 1) * (ny + 1) * (nz + 1));
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i)
+        m.nodes.emplace_back(lo.x() + (hi.x() - lo.x()) * i / nx,
+                             lo.y() + (hi.y() - lo.y()) * j / ny,
+                             lo.z() + (hi.z() - lo.z()) * k / nz);
+  auto index = [&](int i, int j, int k) { return i + (nx + 1) * (j + (ny + 1) * k); };
+  m.elements.reserve(static_cast<std::size_t>(nx) * ny * nz);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) m.elements.push_back(hexOf(i, j, k, nx, ny, index));
+  return m;
+}
+
+HexMesh cylinderMesh(const Vec3& base, const Vec3& axis, double radius, double length,
+                     double size) {
+  const Vec3 e3 = axis.normalized();
+  // e1 along the global axis most nearly normal to the cylinder's, e2 = e3 x e1.
+  int ref = 0;
+  for (int d = 1; d < 3; ++d)
+    if (std::abs(e3[d]) < std::abs(e3[ref])) ref = d;
+  Vec3 e1 = Vec3::Unit(ref) - e3[ref] * e3;
+  e1.normalize();
+  const Vec3 e2 = e3.cross(e1);
+  const int m = divisions(radius, size), n = 2 * m, nz = divisions(length, size);
+  const std::vector<Eigen::Vector2d> section = oGridSection(radius, n);
   HexMesh mesh;
   mesh.nodes.reserve(section.size() * (nz + 1));
   for (int k = 0; k <= nz; ++k)
     for (const auto& s : section)
       mesh.nodes.push_back(base + s.x() * e1 + s.y() * e2 + (length * k / nz) * e3);
   auto index = [&](int i, int j, int k) { return i + (n + 1) * (j + (n + 1) * k); };
-  mesh.hexes.reserve(static_cast<std::size_t>(n) * n * nz);
+  mesh.elements.reserve(static_cast<std::size_t>(n) * n * nz);
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) mesh.hexes.push_back(hexOf(i, j, k, n, n, index));
+      for (int i = 0; i < n; ++i) mesh.elements.push_back(hexOf(i, j, k, n, n, index));
   return mesh;
 }
 
@@ -115,18 +125,54 @@ HexMesh sphereMesh(const Vec3& center, double radius, double size) {
         mesh.nodes.push_back(center + radius * x);
       }
   auto index = [&](int i, int j, int k) { return i + (n + 1) * (j + (n + 1) * k); };
-  mesh.hexes.reserve(static_cast<std::size_t>(n) * n * n);
+  mesh.elements.reserve(static_cast<std::size_t>(n) * n * n);
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) mesh.hexes.push_back(hexOf(i, j, k, n, n, index));
+      for (int i = 0; i < n; ++i) mesh.elements.push_back(hexOf(i, j, k, n, n, index));
   return mesh;
 }
 
-void clipMesh(HexMesh& mesh, int axis, double position, int side, double size,
+QuadMesh rectangleMesh(const Vec2& lo, const Vec2& hi, double size) {
+  return stripMesh(Vec2(lo.x(), 0.5 * (lo.y() + hi.y())), Vec2(1, 0), 0.5 * (hi.y() - lo.y()),
+                   hi.x() - lo.x(), size);
+}
+
+QuadMesh stripMesh(const Vec2& base, const Vec2& axis, double halfWidth, double length,
+                   double size) {
+  const Vec2 e1 = axis.normalized(), e2(-e1.y(), e1.x());
+  const int nx = divisions(length, size), ny = divisions(2 * halfWidth, size);
+  QuadMesh m;
+  m.nodes.reserve(static_cast<std::size_t>(nx + 1) * (ny + 1));
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i)
+      m.nodes.push_back(base + (length * i / nx) * e1 + (-halfWidth + 2 * halfWidth * j / ny) * e2);
+  m.elements.reserve(static_cast<std::size_t>(nx) * ny);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int a = i + (nx + 1) * j;
+      m.elements.push_back({a, a + 1, a + nx + 2, a + nx + 1});
+    }
+  return m;
+}
+
+QuadMesh discMesh(const Vec2& center, double radius, double size) {
+  const int n = 2 * divisions(radius, size);
+  QuadMesh m;
+  for (const auto& s : oGridSection(radius, n)) m.nodes.push_back(center + s);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = i + (n + 1) * j;
+      m.elements.push_back({a, a + 1, a + n + 2, a + n + 1});
+    }
+  return m;
+}
+
+template <int Dim>
+void clipMesh(FeMesh<Dim>& mesh, int axis, double position, int side, double size,
               const std::string& what, const SourceLocation& where) {
   const double tol = 1e-6 * size;
-  std::vector<std::array<int, 8>> kept;
-  for (const auto& h : mesh.hexes) {
+  std::vector<typename decltype(mesh.elements)::value_type> kept;
+  for (const auto& h : mesh.elements) {
     double c = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const int a : h) {
       const double d = mesh.nodes[a][axis] - position;
@@ -143,55 +189,65 @@ void clipMesh(HexMesh& mesh, int axis, double position, int side, double size,
     if (side * c > 0) kept.push_back(h);
   }
   std::vector<int> renumber(mesh.nodes.size(), -1);
-  std::vector<Vec3> nodes;
+  std::vector<Vec<Dim>> nodes;
   for (auto& h : kept)
     for (int& a : h) {
       if (renumber[a] < 0) {
         renumber[a] = static_cast<int>(nodes.size());
-        Vec3 x = mesh.nodes[a];
+        Vec<Dim> x = mesh.nodes[a];
         if (std::abs(x[axis] - position) <= tol) x[axis] = position;
         nodes.push_back(x);
       }
       a = renumber[a];
     }
   mesh.nodes = std::move(nodes);
-  mesh.hexes = std::move(kept);
+  mesh.elements = std::move(kept);
 }
 
-void checkHexMesh(const HexMesh& mesh, const std::string& what, const SourceLocation& where) {
-  if (mesh.hexes.empty()) throw InputError(what + ": the mesh has no elements", where);
-  for (std::size_t e = 0; e < mesh.hexes.size(); ++e) {
-    const auto& h = mesh.hexes[e];
+template <int Dim>
+void checkMesh(const FeMesh<Dim>& mesh, const std::string& what, const SourceLocation& where) {
+  constexpr int kN = Dim == 3 ? 8 : 4;
+  if (mesh.elements.empty()) throw InputError(what + ": the mesh has no elements", where);
+  for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
+    const auto& h = mesh.elements[e];
     for (const int a : h)
       if (a < 0 || static_cast<std::size_t>(a) >= mesh.nodes.size())
         throw InputError(what + ": element " + std::to_string(e) + " names node " +
                              std::to_string(a) + ", which does not exist",
                          where);
     double longest = 0;
-    for (int a = 0; a < 8; ++a)
-      for (int b = a + 1; b < 8; ++b)
+    for (int a = 0; a < kN; ++a)
+      for (int b = a + 1; b < kN; ++b)
         longest = std::max(longest, (mesh.nodes[h[a]] - mesh.nodes[h[b]]).norm());
-    for (int c = 0; c < 8; ++c) {
+    for (int c = 0; c < kN; ++c) {
       // The Jacobian d x / d xi at corner c.
-      Mat3 J = Mat3::Zero();
-      for (int a = 0; a < 8; ++a)
-        for (int d = 0; d < 3; ++d) {
-          double dN = kSign[a][d] / 8.0;
-          for (int o = 0; o < 3; ++o)
-            if (o != d) dN *= 1 + kSign[a][o] * kSign[c][o];
+      Mat<Dim> J = Mat<Dim>::Zero();
+      for (int a = 0; a < kN; ++a)
+        for (int d = 0; d < Dim; ++d) {
+          double dN = sign(a, d) / double(1 << Dim);
+          for (int o = 0; o < Dim; ++o)
+            if (o != d) dN *= 1 + sign(a, o) * sign(c, o);
           J.col(d) += dN * mesh.nodes[h[a]];
         }
-      if (!(J.determinant() > 1e-9 * longest * longest * longest)) {
-        Vec3 centre = Vec3::Zero();
-        for (const int a : h) centre += mesh.nodes[a] / 8.0;
+      if (!(J.determinant() > 1e-9 * std::pow(longest, Dim))) {
+        Vec<Dim> centre = Vec<Dim>::Zero();
+        for (const int a : h) centre += mesh.nodes[a] / double(kN);
         std::ostringstream msg;
-        msg << what << ": element " << e << " at (" << centre.x() << ", " << centre.y() << ", "
-            << centre.z() << ") m is inverted or degenerate (its Jacobian at corner " << c << " is "
-            << J.determinant() << " m^3)";
+        msg << what << ": element " << e << " at (" << centre[0];
+        for (int d = 1; d < Dim; ++d) msg << ", " << centre[d];
+        msg << ") m is inverted or degenerate (its Jacobian at corner " << c << " is "
+            << J.determinant() << (Dim == 3 ? " m^3)" : " m^2)");
         throw InputError(msg.str(), where);
       }
     }
   }
 }
+
+template void clipMesh<2>(QuadMesh&, int, double, int, double, const std::string&,
+                          const SourceLocation&);
+template void clipMesh<3>(HexMesh&, int, double, int, double, const std::string&,
+                          const SourceLocation&);
+template void checkMesh<2>(const QuadMesh&, const std::string&, const SourceLocation&);
+template void checkMesh<3>(const HexMesh&, const std::string&, const SourceLocation&);
 
 }  // namespace shatter::fem

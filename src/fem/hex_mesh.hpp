@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// Hexahedral meshes for the FEM solver: structured boxes, cylinders meshed as an O-grid (an
+// Meshes for the FEM solver. Hexahedra (3D): structured boxes, cylinders meshed as an O-grid (an
 // inner square block and four blocks blended out to the circle, so no element degenerates on
 // the axis) and spheres meshed the same way in 3D (an inner cube blended out to the sphere). Nodes
 // of a hexahedron follow VTK's order (type 12): 0-3 counter-clockwise on the face zeta = -1 seen
-// from +zeta, 4-7 above them.
+// from +zeta, 4-7 above them. Quadrilaterals (2D, VTK type 9, counter-clockwise): structured
+// rectangles (boxes, and cylinders, which are rectangles in 2D) and discs as the same O-grid.
 #pragma once
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -16,10 +17,13 @@
 
 namespace shatter::fem {
 
-struct HexMesh {
-  std::vector<Vec3> nodes;
-  std::vector<std::array<int, 8>> hexes;
+template <int Dim>
+struct FeMesh {
+  std::vector<Vec<Dim>> nodes;
+  std::vector<std::array<int, Dim == 3 ? 8 : 4>> elements;
 };
+using HexMesh = FeMesh<3>;
+using QuadMesh = FeMesh<2>;
 
 // A box of ceil(extent / size) elements per side (at least one).
 HexMesh boxMesh(const Vec3& lo, const Vec3& hi, double size);
@@ -33,14 +37,28 @@ HexMesh cylinderMesh(const Vec3& base, const Vec3& axis, double radius, double l
 // centre or the surface); the three planes through the centre normal to the axes are grid
 // planes.
 HexMesh sphereMesh(const Vec3& center, double radius, double size);
+// A rectangle of ceil(extent / size) elements per side.
+QuadMesh rectangleMesh(const Vec2& lo, const Vec2& hi, double size);
+// A rectangle from `base` along unit `axis`, `length` long and 2 `halfWidth` wide (a cylinder's
+// section in 2D).
+QuadMesh stripMesh(const Vec2& base, const Vec2& axis, double halfWidth, double length,
+                   double size);
+// A disc of `radius` about `center`: the O-grid of cylinderMesh's cross-section, 2m x 2m elements.
+QuadMesh discMesh(const Vec2& center, double radius, double size);
 // Keeps the elements whose centroid lies on side `side` (+1 above, -1 below) of the plane
 // x_axis = position, and drops the nodes no element uses; throws InputError naming `what` when
 // a kept element reaches across the plane (the plane cuts elements instead of running along
 // their faces).
-void clipMesh(HexMesh& mesh, int axis, double position, int side, double size,
+template <int Dim>
+void clipMesh(FeMesh<Dim>& mesh, int axis, double position, int side, double size,
               const std::string& what, const SourceLocation& where);
 // Refuses (InputError naming `what`, the element and its position) an element whose Jacobian
 // is not positive at each of its corners: inverted, degenerate or badly numbered.
-void checkHexMesh(const HexMesh& mesh, const std::string& what, const SourceLocation& where);
+template <int Dim>
+void checkMesh(const FeMesh<Dim>& mesh, const std::string& what, const SourceLocation& where);
+inline void checkHexMesh(const HexMesh& mesh, const std::string& what,
+                         const SourceLocation& where) {
+  checkMesh<3>(mesh, what, where);
+}
 
 }  // namespace shatter::fem

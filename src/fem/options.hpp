@@ -21,7 +21,10 @@ struct Options {
   double contactPenalty = 1.0;
   // Coulomb friction coefficient between bodies (fem/solver.hpp).
   double contactFriction = 0.0;
-  double cfl = 0.9;  // fraction of the element's stable step l_e / (Q + sqrt(Q^2 + c^2))
+  double cfl = 0.9;
+  // 2D only: the meridian plane (r, z) of a body of revolution (`dimension: axisymmetric`, not a
+  // key of the `fem:` block).
+  bool axisymmetric = false;  // fraction of the element's stable step l_e / (Q + sqrt(Q^2 + c^2))
 };
 
 }  // namespace shatter::fem

@@ -8,7 +8,7 @@
 #include <limits>
 #include <sstream>
 
-#include "fem/hex8.hpp"
+#include "geometry/axisymmetric.hpp"
 
 namespace shatter::fem {
 
@@ -19,82 +19,83 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// The largest face area of the hexahedron (half the norm of the cross product of its diagonals).
-inline double largestFace(const Vec3 (&x)[8]) {
-  constexpr int kFace[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                               {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  double a = 0;
-  for (const auto& f : kFace)
-    a = std::max(a, (x[f[2]] - x[f[0]]).cross(x[f[3]] - x[f[1]]).squaredNorm());
-  return 0.5 * std::sqrt(a);
-}
-
 // Eigen's vectors are not zeroed by default construction: the zero forces of an element, spelled
 // out.
-const std::array<Vec3, 8> kNoForce = [] {
-  std::array<Vec3, 8> f;
+template <int Dim, int N>
+std::array<Vec<Dim>, N> zeros() {
+  std::array<Vec<Dim>, N> f;
   for (auto& v : f) v.setZero();
   return f;
-}();
+}
 
 }  // namespace
 
-Solver::Solver(const Options& options, std::vector<Material> materials,
-               std::vector<std::string> bodyNames)
+template <int Dim>
+Solver<Dim>::Solver(const Options& options, std::vector<Material> materials,
+                    std::vector<std::string> bodyNames)
     : options_(options), materials_(std::move(materials)), bodyNames_(std::move(bodyNames)) {
   for (const auto& m : materials_) {
     const double K = m.bulkModulus(), G = m.shearModulus();
     youngs_.push_back(K > 0 && G > 0 ? 9 * K * G / (3 * K + G) : 0.0);
     erosion_ = erosion_ || m.erosion.any();
   }
+  axisymmetric_ = Dim == 2 && options_.axisymmetric;
 }
 
-void Solver::addBody(const HexMesh& mesh, int body, int material, const Vec3& velocity, double e0,
-                     double size) {
+template <int Dim>
+void Solver<Dim>::addBody(const FeMesh<Dim>& mesh, int body, int material, const V& velocity,
+                          double e0, double size) {
   const Material& mat = materials_[material];
   PointState s0;
   s0.e = e0 + mat.initialEnergy();
   s0.p = mat.pressure(mat.rho0, s0.e);
   const int first = static_cast<int>(x_.size());
   for (const auto& p : mesh.nodes) {
-    x_.push_back(p), v_.push_back(velocity), a_.push_back(Vec3::Zero());
+    x_.push_back(p), v_.push_back(velocity), a_.push_back(V::Zero());
     m_.push_back(0.0), nodeSize_.push_back(size), nodeBody_.push_back(body);
     constraint_.push_back(0);
   }
-  for (const auto& h : mesh.hexes) {
-    std::array<int, 8> n;
-    Vec3 x[8], B[8];
-    for (int k = 0; k < 8; ++k) n[k] = first + h[k], x[k] = mesh.nodes[h[k]] - mesh.nodes[h[0]];
-    const double V = hex8::volumeGradients(x, B);
+  for (const auto& h : mesh.elements) {
+    std::array<int, kNodes> n;
+    V x[kNodes], B[kNodes];
+    double r = 0;
+    for (int k = 0; k < kNodes; ++k) {
+      n[k] = first + h[k], x[k] = mesh.nodes[h[k]] - mesh.nodes[h[0]];
+      r += mesh.nodes[h[k]][0] / kNodes;
+    }
+    const double Vol = Element<Dim>::gradients(x, B) * (axisymmetric_ ? r : 1.0);
     hex_.push_back(n);
     material_.push_back(material), body_.push_back(body);
-    volume0_.push_back(V), mass_.push_back(mat.rho0 * V), rho_.push_back(mat.rho0);
+    volume0_.push_back(Vol), mass_.push_back(mat.rho0 * Vol), rho_.push_back(mat.rho0);
     state_.push_back(s0);
-    for (int k = 0; k < 8; ++k) m_[n[k]] += mat.rho0 * V / 8;
+    for (int k = 0; k < kNodes; ++k) m_[n[k]] += mat.rho0 * Vol / kNodes;
   }
 }
 
-void Solver::addPlane(int axis, double position, bool fixed) {
+template <int Dim>
+void Solver<Dim>::addPlane(int axis, double position, bool fixed) {
   for (std::size_t n = 0; n < x_.size(); ++n)
     if (std::abs(x_[n][axis] - position) < 1e-6 * nodeSize_[n]) {
-      constraint_[n] |= fixed ? 7u : static_cast<std::uint8_t>(1u << axis);
-      for (int d = 0; d < 3; ++d)
+      constraint_[n] |= fixed ? kAll : static_cast<std::uint8_t>(1u << axis);
+      for (int d = 0; d < Dim; ++d)
         if (constraint_[n] >> d & 1) v_[n][d] = 0;
     }
 }
 
-void Solver::addWall(int axis, double position, double velocity, int side, std::string name,
-                     double friction) {
+template <int Dim>
+void Solver<Dim>::addWall(int axis, double position, double velocity, int side, std::string name,
+                          double friction) {
   walls_.push_back({axis, side, position, velocity, friction, std::move(name)});
 }
 
-void Solver::finalise(std::int64_t firstId) {
+template <int Dim>
+void Solver<Dim>::finalise(std::int64_t firstId) {
   const std::size_t nn = x_.size(), ne = hex_.size();
   id_.resize(nn);
   for (std::size_t n = 0; n < nn; ++n) id_[n] = firstId + static_cast<std::int64_t>(n);
   nodeRho_.assign(nn, 0.0), nodeDamage_.assign(nn, 0.0);
-  force_.assign(ne, kNoForce);
-  hourglassQ_.assign(ne, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+  force_.assign(ne, zeros<Dim, kNodes>());
+  hourglassQ_.assign(ne, zeros<Dim, kModes>());
   hourglassWork_.assign(ne, 0.0);
   dtElement_.assign(ne, std::numeric_limits<double>::infinity());
   bad_.assign(ne, 0);
@@ -105,11 +106,11 @@ void Solver::finalise(std::int64_t firstId) {
   std::sort(bodies.begin(), bodies.end());
   contactActive_ = std::unique(bodies.begin(), bodies.end()) - bodies.begin() > 1;
   surfaceNode_.assign(nn, 0);
-  fContact_.assign(nn, Vec3::Zero()), fContactOld_.assign(nn, Vec3::Zero());
-  dx_.assign(nn, Vec3::Zero());
+  fContact_.assign(nn, V::Zero()), fContactOld_.assign(nn, V::Zero());
+  dx_.assign(nn, V::Zero());
   contactStiffness_.assign(nn, 0.0), contactRow_.assign(nn, 0.0), previousDepth_.assign(nn, 0.0);
   if (!walls_.empty()) {
-    fWall_.assign(nn, Vec3::Zero()), fWallOld_.assign(nn, Vec3::Zero());
+    fWall_.assign(nn, V::Zero()), fWallOld_.assign(nn, V::Zero());
     wallRow_.assign(nn, 0.0), wallForceNow_.assign(walls_.size(), 0.0);
   }
   for (const double h : nodeSize_) maxSize_ = std::max(maxSize_, h);
@@ -120,10 +121,18 @@ void Solver::finalise(std::int64_t firstId) {
   entries_.assign(offsets_[nn], 0);
   std::vector<std::int32_t> fill(offsets_.begin(), offsets_.end() - 1);
   for (std::size_t e = 0; e < ne; ++e)  // elements in order: a fixed gather order
-    for (int k = 0; k < 8; ++k) entries_[fill[hex_[e][k]]++] = static_cast<std::int32_t>(8 * e + k);
-  for (std::size_t n = 0; n < nn; ++n)
-    contactStiffness_[n] =
-        options_.contactPenalty * youngs_[material_[entries_[offsets_[n]] / 8]] * nodeSize_[n];
+    for (int k = 0; k < kNodes; ++k)
+      entries_[fill[hex_[e][k]]++] = static_cast<std::int32_t>(kNodes * e + k);
+  // The contact spring of a node: contact_penalty E h in 3D. In 2D E times the node's share of
+  // a face per unit depth, 2 m / (rho_0 h^2): 1 on a face of plane-strain elements (per metre),
+  // its radius in an axisymmetric run (per radian; h / 4 at a corner on the axis), so that the
+  // spring's frequency over the node's mass is that of the 3D element's.
+  for (std::size_t n = 0; n < nn; ++n) {
+    const int mat = material_[entries_[offsets_[n]] / kNodes];
+    const double depth =
+        Dim == 3 ? nodeSize_[n] : 2 * m_[n] / (materials_[mat].rho0 * nodeSize_[n] * nodeSize_[n]);
+    contactStiffness_[n] = options_.contactPenalty * youngs_[mat] * depth;
+  }
   // Between bodies a node's spring is that of the softer side: its own Young's modulus, or the
   // stiffest other body's where that is lower (a steel node pressing into concrete is held by
   // the concrete). A rigid wall holds the node with its own.
@@ -140,7 +149,8 @@ void Solver::finalise(std::int64_t firstId) {
   }
 }
 
-void Solver::initialise() {
+template <int Dim>
+void Solver<Dim>::initialise() {
   elementForces(0.0, 0.0);
   findContacts(0.0);
   findWalls(0.0, 0.0);
@@ -148,24 +158,27 @@ void Solver::initialise() {
   checkState(0.0);
 }
 
-void Solver::halfKick(double dt, bool move) {
+template <int Dim>
+void Solver<Dim>::halfKick(double dt, bool move) {
   const auto n = static_cast<std::int64_t>(x_.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     v_[i] += 0.5 * dt * a_[i];
-    for (int d = 0; d < 3; ++d)
+    for (int d = 0; d < Dim; ++d)
       if (constraint_[i] >> d & 1) v_[i][d] = 0;
     if (move) dx_[i] = dt * v_[i], x_[i] += dx_[i];
   }
 }
 
-void Solver::drift(double dt) {
+template <int Dim>
+void Solver<Dim>::drift(double dt) {
   const auto t0 = Clock::now();
   halfKick(dt, true);
   times_.integration += since(t0);
 }
 
-void Solver::evaluate(double time, double dt) {
+template <int Dim>
+void Solver<Dim>::evaluate(double time, double dt) {
   auto t0 = Clock::now();
   elementForces(time, dt);
   times_.elements += since(t0);
@@ -178,18 +191,21 @@ void Solver::evaluate(double time, double dt) {
   times_.integration += since(t0);
 }
 
-void Solver::kick(double time, double dt) {
+template <int Dim>
+void Solver<Dim>::kick(double time, double dt) {
   const auto t0 = Clock::now();
   halfKick(dt, false);
   checkState(time);
   times_.integration += since(t0);
 }
 
-void Solver::elementForces(double time, double dt) {
+template <int Dim>
+void Solver<Dim>::elementForces(double time, double dt) {
   const auto ne = static_cast<std::int64_t>(hex_.size());
   const double kappa = options_.hourglassCoefficient;
   const bool stiffness = options_.hourglass == Hourglass::Stiffness;
   const double cq = options_.quadraticViscosity, cl = options_.linearViscosity;
+  const bool axi = axisymmetric_;
   int newlyEroded = 0;
 #pragma omp parallel for schedule(static) reduction(| : newlyEroded)
   for (std::int64_t e = 0; e < ne; ++e) {
@@ -197,32 +213,62 @@ void Solver::elementForces(double time, double dt) {
     const auto& n = hex_[e];
     const Material& mat = materials_[material_[e]];
     PointState& s = state_[e];
-    Vec3 x[8], xm[8], v[8], B[8], Bm[8];
-    const Vec3 origin = x_[n[0]];
-    for (int k = 0; k < 8; ++k) {
+    V x[kNodes], xm[kNodes], v[kNodes], B[kNodes], Bm[kNodes];
+    const V origin = x_[n[0]];
+    for (int k = 0; k < kNodes; ++k) {
       v[k] = v_[n[k]];
       x[k] = x_[n[k]] - origin;
       xm[k] = x[k] - 0.5 * dt * (v[k] - v[0]);
     }
-    const double V = hex8::volumeGradients(x, B);
-    const double Vm = dt > 0 ? hex8::volumeGradients(xm, Bm) : V;
+    // A: the gradients' measure (3D the volume, 2D the area); Vol: the element's volume (2D per
+    // metre, or per radian r A in an axisymmetric run); r, rMid: its mean radius now and at
+    // mid-step (axisymmetric).
+    const double A = Element<Dim>::gradients(x, B);
+    const double Am = dt > 0 ? Element<Dim>::gradients(xm, Bm) : A;
     if (dt <= 0)
-      for (int k = 0; k < 8; ++k) Bm[k] = B[k];
-    if (!(V > 0) || !(Vm > 0)) {
+      for (int k = 0; k < kNodes; ++k) Bm[k] = B[k];
+    double r = 1, rMid = 1, vr = 0;
+    if (axi) {
+      r = 0, rMid = 0;
+      for (int k = 0; k < kNodes; ++k) r += x[k][0], rMid += xm[k][0], vr += v[k][0];
+      r = origin[0] + r / kNodes;
+      rMid = origin[0] - 0.5 * dt * v[0][0] + rMid / kNodes;
+      vr /= kNodes;
+    }
+    const double Vol = A * r, Vm = Am * rMid;
+    if (!(A > 0) || !(Am > 0) || !(r > 0) || !(rMid > 0)) {
       bad_[e] = 1;
-      force_[e] = kNoForce;
+      force_[e] = zeros<Dim, kNodes>();
       continue;
     }
-    Mat3 L = Mat3::Zero();
-    for (int k = 0; k < 8; ++k) L.noalias() += v[k] * Bm[k].transpose();
-    L /= Vm;
-    const double rhoMid = mass_[e] / Vm;
-    rho_[e] = mass_[e] / V;
-    const double l = std::cbrt(V);
     PointKinematics kin;
-    kin.D = 0.5 * (L + L.transpose());
-    kin.W = 0.5 * (L - L.transpose());
-    kin.dF = Mat3::Identity() + dt * L;
+    double l;
+    if constexpr (Dim == 3) {
+      Mat3 L = Mat3::Zero();
+      for (int k = 0; k < 8; ++k) L.noalias() += v[k] * Bm[k].transpose();
+      L /= Vm;
+      kin.D = 0.5 * (L + L.transpose());
+      kin.W = 0.5 * (L - L.transpose());
+      kin.dF = Mat3::Identity() + dt * L;
+      l = std::cbrt(Vol);
+    } else {
+      Mat<2> L = Mat<2>::Zero();
+      for (int k = 0; k < 4; ++k) L.noalias() += v[k] * Bm[k].transpose();
+      L /= Am;
+      Mat3 L3 = embed3<2>(L);
+      if (axi) {
+        kin.D = axisymmetricRateOfDeformation(L, vr, rMid);
+        kin.W = axisymmetricSpin(L);
+        L3(2, 2) = vr / rMid;
+      } else {
+        kin.D = embed3<2>(Mat<2>(0.5 * (L + L.transpose())));
+        kin.W = embed3<2>(Mat<2>(0.5 * (L - L.transpose())));
+      }
+      kin.dF = Mat3::Identity() + dt * L3;
+      l = std::sqrt(A);
+    }
+    const double rhoMid = mass_[e] / Vm;
+    rho_[e] = mass_[e] / Vol;
     kin.rho = rho_[e];
     kin.dt = dt;
     kin.h = l;
@@ -242,7 +288,7 @@ void Solver::elementForces(double time, double dt) {
     damage_[e] = s.damage;
 
     // Stable step of the element.
-    const double le = V / largestFace(x);
+    const double le = Element<Dim>::characteristicLength(x, A);
     const double Qv = trD < 0 ? cl * c + cq * le * std::abs(trD) : 0.0;
     dtElement_[e] = le / (Qv + std::sqrt(Qv * Qv + c * c));
 
@@ -252,12 +298,19 @@ void Solver::elementForces(double time, double dt) {
     bool erode =
         s.eps_p >= crit.plasticStrain || s.damage >= crit.damage || dtElement_[e] < crit.timeStep;
     if (!erode && crit.principalStrain < ErosionCriteria::kNever) {
-      Vec3 X[8], B0[8];
-      for (int k = 0; k < 8; ++k) X[k] = x0_[n[k]] - x0_[n[0]];
-      hex8::volumeGradients(X, B0);
-      Mat3 F = Mat3::Zero();
-      for (int k = 0; k < 8; ++k) F.noalias() += x[k] * B0[k].transpose();
-      F /= volume0_[e];
+      V X[kNodes], B0[kNodes];
+      double r0 = 0;
+      for (int k = 0; k < kNodes; ++k) X[k] = x0_[n[k]] - x0_[n[0]], r0 += x0_[n[k]][0] / kNodes;
+      const double A0 = Element<Dim>::gradients(X, B0);
+      Mat<Dim> Fd = Mat<Dim>::Zero();
+      for (int k = 0; k < kNodes; ++k) Fd.noalias() += x[k] * B0[k].transpose();
+      Mat3 F;
+      if constexpr (Dim == 3) {
+        F = Fd / volume0_[e];
+      } else {
+        F = embed3<2>(Mat<2>(Fd / A0));
+        F(2, 2) = axi ? r / r0 : 1.0;
+      }
       Eigen::SelfAdjointEigenSolver<Mat3> eig;
       eig.computeDirect(F.transpose() * F, Eigen::EigenvaluesOnly);
       erode = std::sqrt(eig.eigenvalues().maxCoeff()) - 1 >= crit.principalStrain;
@@ -266,44 +319,52 @@ void Solver::elementForces(double time, double dt) {
       eroded_[e] = 1;
       newlyEroded = 1;
       erodedEnergy_[e] = mass_[e] * s.e;
-      force_[e] = kNoForce;
+      force_[e] = zeros<Dim, kNodes>();
       dtElement_[e] = std::numeric_limits<double>::infinity();
       continue;
     }
     auto& f = force_[e];
-    for (int k = 0; k < 8; ++k) f[k] = -(sigma * B[k]);
+    if constexpr (Dim == 3) {
+      for (int k = 0; k < 8; ++k) f[k] = -(sigma * B[k]);
+    } else {
+      const Mat<2> s2 = sigma.topLeftCorner<2, 2>();
+      for (int k = 0; k < 4; ++k) f[k] = -r * (s2 * B[k]);
+      if (axi)
+        for (int k = 0; k < 4; ++k) f[k][0] -= 0.25 * A * sigma(2, 2);
+    }
 
     // Hourglass control.
     if (kappa > 0) {
       double hgWork = 0, gammaMax = 0;
-      Vec3 hg[8];
-      for (int k = 0; k < 8; ++k) hg[k].setZero();
+      V hg[kNodes];
+      for (int k = 0; k < kNodes; ++k) hg[k].setZero();
       double scale;
       if (stiffness) {
         double bb = 0;
-        for (int k = 0; k < 8; ++k) bb += B[k].squaredNorm();
-        scale = kappa * youngs_[material_[e]] * bb / (288 * V);
+        for (int k = 0; k < kNodes; ++k) bb += B[k].squaredNorm();
+        scale = Dim == 3 ? kappa * youngs_[material_[e]] * bb / (288 * A)
+                         : kappa * youngs_[material_[e]] * bb / (24 * A) * r;
       } else {
-        scale = kappa * rho_[e] * c * l * l / 4;
+        scale = Dim == 3 ? kappa * rho_[e] * c * l * l / 4 : kappa * rho_[e] * c * l * r;
       }
-      for (int al = 0; al < 4; ++al) {
-        const auto& G = hex8::kGamma[al];
-        Vec3 gx = Vec3::Zero();
-        for (int k = 0; k < 8; ++k) gx += G[k] * x[k];
-        gx /= V;
-        double gamma[8], gamma2 = 0;
-        Vec3 qa = Vec3::Zero();
-        for (int k = 0; k < 8; ++k) {
+      for (int al = 0; al < kModes; ++al) {
+        const auto& G = Element<Dim>::gamma(al);
+        V gx = V::Zero();
+        for (int k = 0; k < kNodes; ++k) gx += G[k] * x[k];
+        gx /= A;
+        double gamma[kNodes], gamma2 = 0;
+        V qa = V::Zero();
+        for (int k = 0; k < kNodes; ++k) {
           gamma[k] = G[k] - B[k].dot(gx);
           qa += gamma[k] * v[k];
           gamma2 += gamma[k] * gamma[k];
         }
         gammaMax = std::max(gammaMax, gamma2);
-        Vec3 Q;
+        V Q;
         if (stiffness) {
           // The work over the step is the trapezoid of the old and new Q on dt q (exact for
           // the linear spring).
-          const Vec3 old = hourglassQ_[e][al];
+          const V old = hourglassQ_[e][al];
           hourglassQ_[e][al] += dt * scale * qa;
           Q = hourglassQ_[e][al];
           hgWork += 0.5 * dt * (old + Q).dot(qa);
@@ -311,17 +372,17 @@ void Solver::elementForces(double time, double dt) {
           Q = scale * qa;
           hgWork += dt * Q.dot(qa);
         }
-        for (int k = 0; k < 8; ++k) hg[k] -= gamma[k] * Q;
+        for (int k = 0; k < kNodes; ++k) hg[k] -= gamma[k] * Q;
       }
-      for (int k = 0; k < 8; ++k) f[k] += hg[k];
+      for (int k = 0; k < kNodes; ++k) f[k] += hg[k];
       hourglassWork_[e] += hgWork;
       // The viscous form damps a hourglass mode, which has no stiffness, at the rate
-      // r = scale |gamma|^2 / m (m = rho V / 8, the element's share of a node): central
-      // differences stay stable while dt r < 2. On a regular element 2 / r = 1.25 l / c, above
+      // r = scale |gamma|^2 / m (m = rho V / kNodes, the element's share of a node): central
+      // differences stay stable while dt r < 2. On a regular hexahedron 2 / r = 1.25 l / c, above
       // its elastic step; a skewed one (a sphere mesh's corners) has a larger |gamma|.
       if (!stiffness) {
-        const double r = scale * gammaMax * 8 / (rho_[e] * V), w = 2 / dtElement_[e];
-        const double xi = r / (2 * w);
+        const double rate = scale * gammaMax * kNodes / (rho_[e] * Vol), w = 2 / dtElement_[e];
+        const double xi = rate / (2 * w);
         dtElement_[e] *= std::sqrt(1 + xi * xi) - xi;
       }
     }
@@ -329,23 +390,24 @@ void Solver::elementForces(double time, double dt) {
   if (newlyEroded) surfaceDirty_ = true;
 }
 
-void Solver::gatherForces() {
+template <int Dim>
+void Solver<Dim>::gatherForces() {
   const auto nn = static_cast<std::int64_t>(x_.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < nn; ++i) {
-    Vec3 f = Vec3::Zero();
+    V f = V::Zero();
     double damage = 0;
     for (std::int32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
-      const std::int32_t e = entries_[k] / 8;
-      f += force_[e][entries_[k] % 8];
+      const std::int32_t e = entries_[k] / kNodes;
+      f += force_[e][entries_[k] % kNodes];
       damage = std::max(damage, damage_[e]);
     }
-    nodeRho_[i] = rho_[entries_[offsets_[i]] / 8];
+    nodeRho_[i] = rho_[entries_[offsets_[i]] / kNodes];
     nodeDamage_[i] = damage;
     if (contactActive_) f += fContact_[i];
     if (!walls_.empty()) f += fWall_[i];
     a_[i] = f / m_[i];
-    for (int d = 0; d < 3; ++d)
+    for (int d = 0; d < Dim; ++d)
       if (constraint_[i] >> d & 1) a_[i][d] = 0;
   }
   if (contactActive_) {
@@ -357,7 +419,8 @@ void Solver::gatherForces() {
     for (std::int64_t i = 0; i < nn; ++i) wallWork_ -= 0.5 * (fWallOld_[i] + fWall_[i]).dot(dx_[i]);
 }
 
-void Solver::checkState(double time) const {
+template <int Dim>
+void Solver<Dim>::checkState(double time) const {
   const auto ne = static_cast<std::int64_t>(hex_.size());
   const auto nn = static_cast<std::int64_t>(x_.size());
   int wrong = 0;
@@ -368,11 +431,12 @@ void Solver::checkState(double time) const {
   if (!wrong) return;
   for (std::size_t e = 0; e < hex_.size(); ++e)
     if (bad_[e]) {
-      Vec3 c = Vec3::Zero();
-      for (const int a : hex_[e]) c += x_[a] / 8.0;
+      V c = V::Zero();
+      for (const int a : hex_[e]) c += x_[a] / double(kNodes);
       std::ostringstream msg;
-      msg << "body '" << bodyNames_[body_[e]] << "', element " << e << " at (" << c.x() << ", "
-          << c.y() << ", " << c.z() << ") m: "
+      msg << "body '" << bodyNames_[body_[e]] << "', element " << e << " at (" << c[0];
+      for (int d = 1; d < Dim; ++d) msg << ", " << c[d];
+      msg << ") m: "
           << (bad_[e] == 1 ? "volume <= 0 (the element inverted)" : "stress or energy not finite")
           << " at t = " << time << " s";
       throw InstabilityError(msg.str());
@@ -386,7 +450,8 @@ void Solver::checkState(double time) const {
     }
 }
 
-double Solver::stableStep() const {
+template <int Dim>
+double Solver<Dim>::stableStep() const {
   double dt = std::numeric_limits<double>::infinity();
   const auto ne = static_cast<std::int64_t>(hex_.size());
   if (!contactActive_ && walls_.empty()) {
@@ -416,36 +481,45 @@ double Solver::stableStep() const {
   return options_.cfl * dt;
 }
 
-double Solver::volume(std::size_t e) const {
-  Vec3 x[8], B[8];
-  for (int k = 0; k < 8; ++k) x[k] = x_[hex_[e][k]] - x_[hex_[e][0]];
-  return hex8::volumeGradients(x, B);
+template <int Dim>
+double Solver<Dim>::volume(std::size_t e) const {
+  V x[kNodes], B[kNodes];
+  double r = 0;
+  for (int k = 0; k < kNodes; ++k) {
+    x[k] = x_[hex_[e][k]] - x_[hex_[e][0]];
+    r += x_[hex_[e][k]][0] / kNodes;
+  }
+  return Element<Dim>::gradients(x, B) * (axisymmetric_ ? r : 1.0);
 }
 
-double Solver::hourglassEnergy() const {
+template <int Dim>
+double Solver<Dim>::hourglassEnergy() const {
   double w = 0;
   for (const double h : hourglassWork_) w += h;
   return w;
 }
 
-std::vector<std::string> Solver::fieldNames() {
+template <int Dim>
+std::vector<std::string> Solver<Dim>::fieldNames() {
   return {"velocity", "pressure",       "density",         "damage",
           "stress",   "plastic_strain", "internal_energy", "body"};
 }
 
-CellView Solver::cells() const {
+template <int Dim>
+CellView Solver<Dim>::cells() const {
   CellView c;
-  c.connectivity.reserve(8 * hex_.size());
+  c.connectivity.reserve(kNodes * hex_.size());
   c.offsets.reserve(hex_.size()), c.types.reserve(hex_.size());
   for (const auto& h : hex_) {
     for (const int a : h) c.connectivity.push_back(a);
     c.offsets.push_back(static_cast<std::int64_t>(c.connectivity.size()));
-    c.types.push_back(12);
+    c.types.push_back(Element<Dim>::kVtkType);
   }
   return c;
 }
 
-std::vector<FieldView> Solver::fields() const {
+template <int Dim>
+std::vector<FieldView> Solver<Dim>::fields() const {
   const std::size_t ne = hex_.size();
   auto& f = fieldCache_;
   f.assign(5 * ne + 9 * ne, 0.0);
@@ -466,8 +540,13 @@ std::vector<FieldView> Solver::fields() const {
     ints[e] = body_[e], ints[ne + e] = eroded_[e];
   }
   std::vector<FieldView> out;
-  out.push_back(
-      {"velocity", "m_per_s", 3, 3, false, {reinterpret_cast<const double*>(v_.data()), 3}, {}});
+  out.push_back({"velocity",
+                 "m_per_s",
+                 3,
+                 Dim,
+                 false,
+                 {reinterpret_cast<const double*>(v_.data()), Dim},
+                 {}});
   out.push_back({"pressure", "Pa", 1, 1, true, {pressure, 1}, {}});
   out.push_back({"density", "kg_per_m3", 1, 1, true, {density, 1}, {}});
   out.push_back({"damage", "", 1, 1, true, {damage, 1}, {}});
@@ -479,11 +558,12 @@ std::vector<FieldView> Solver::fields() const {
   return out;
 }
 
-PointView<3> Solver::points() const {
-  PointView<3> p;
+template <int Dim>
+PointView<Dim> Solver<Dim>::points() const {
+  PointView<Dim> p;
   p.count = x_.size();
-  p.x = {reinterpret_cast<const double*>(x_.data()), 3};
-  p.v = {reinterpret_cast<const double*>(v_.data()), 3};
+  p.x = {reinterpret_cast<const double*>(x_.data()), Dim};
+  p.v = {reinterpret_cast<const double*>(v_.data()), Dim};
   p.m = {m_.data(), 1};
   p.rho = {nodeRho_.data(), 1};
   p.h = {nodeSize_.data(), 1};
@@ -494,13 +574,15 @@ PointView<3> Solver::points() const {
   return p;
 }
 
-MotionView<3> Solver::motion() {
+template <int Dim>
+MotionView<Dim> Solver<Dim>::motion() {
   return {x_.size(), reinterpret_cast<const double*>(x_.data()),
           reinterpret_cast<const double*>(v_.data()), m_.data(),
           reinterpret_cast<double*>(a_.data())};
 }
 
-void Solver::save(ArchiveWriter& out) const {
+template <int Dim>
+void Solver<Dim>::save(ArchiveWriter& out) const {
   out.put("fem/x", x_), out.put("fem/v", v_), out.put("fem/a", a_);
   out.put("fem/state", state_), out.put("fem/rho", rho_);
   out.put("fem/dt_element", dtElement_), out.put("fem/hourglass_work", hourglassWork_);
@@ -516,7 +598,8 @@ void Solver::save(ArchiveWriter& out) const {
   }
 }
 
-void Solver::restore(const ArchiveReader& in, double, double, long) {
+template <int Dim>
+void Solver<Dim>::restore(const ArchiveReader& in, double, double, long) {
   auto get = [&](const char* name, auto& v) {
     const std::size_t expected = v.size();
     in.get(name, v);
@@ -545,18 +628,19 @@ void Solver::restore(const ArchiveReader& in, double, double, long) {
   for (std::size_t i = 0; i < x_.size(); ++i) {
     double damage = 0;
     for (std::int32_t k = offsets_[i]; k < offsets_[i + 1]; ++k)
-      damage = std::max(damage, damage_[entries_[k] / 8]);
-    nodeRho_[i] = rho_[entries_[offsets_[i]] / 8];
+      damage = std::max(damage, damage_[entries_[k] / kNodes]);
+    nodeRho_[i] = rho_[entries_[offsets_[i]] / kNodes];
     nodeDamage_[i] = damage;
   }
 }
 
-EnergyTerms Solver::energy() const {
+template <int Dim>
+EnergyTerms Solver<Dim>::energy() const {
   EnergyTerms e;
   e.hasHourglass = true;
   for (std::size_t n = 0; n < x_.size(); ++n) {
     e.kinetic += 0.5 * m_[n] * v_[n].squaredNorm();
-    e.momentum += m_[n] * v_[n];
+    e.momentum.template head<Dim>() += m_[n] * v_[n];
     e.momentumScale += m_[n] * v_[n].norm();
   }
   for (std::size_t k = 0; k < hex_.size(); ++k)
@@ -570,30 +654,45 @@ EnergyTerms Solver::energy() const {
   e.contact = contactWork_;
   e.hasBoundary = !walls_.empty();
   e.boundary = wallWork_;
+  if (axisymmetric_) {
+    // Per-radian sums to full-body values; the radial momentum cancels around the axis.
+    for (double* t : {&e.kinetic, &e.internal, &e.eroded, &e.hourglass, &e.contact, &e.boundary,
+                      &e.momentumScale})
+      *t *= kFullTurn;
+    e.momentum = Eigen::Vector3d(0.0, kFullTurn * e.momentum[1], 0.0);
+  }
   return e;
 }
 
-std::vector<std::pair<std::string, double>> Solver::history() const {
+template <int Dim>
+std::vector<std::pair<std::string, double>> Solver<Dim>::history() const {
   double count = 0, energy = 0;
   for (std::size_t k = 0; k < hex_.size(); ++k)
     if (eroded_[k]) ++count, energy += erodedEnergy_[k];
-  std::vector<std::pair<std::string, double>> h{{"elements", static_cast<double>(hex_.size())},
-                                                {"hourglass_energy_J", hourglassEnergy()},
-                                                {"eroded_elements", count},
-                                                {"eroded_energy_J", energy},
-                                                {"contacts", static_cast<double>(contacts_)}};
+  // Full-body values: per radian times 2 pi in an axisymmetric run; per metre in plane strain.
+  const double turn = axisymmetric_ ? kFullTurn : 1.0;
+  const std::string unit = Dim == 3 || axisymmetric_ ? "N" : "N_per_m";
+  const std::string eunit = Dim == 3 || axisymmetric_ ? "J" : "J_per_m";
+  std::vector<std::pair<std::string, double>> h{
+      {"elements", static_cast<double>(hex_.size())},
+      {"hourglass_energy_" + eunit, turn * hourglassEnergy()},
+      {"eroded_elements", count},
+      {"eroded_energy_" + eunit, turn * energy},
+      {"contacts", static_cast<double>(contacts_)}};
   for (std::size_t w = 0; w < walls_.size(); ++w)
-    h.emplace_back(walls_[w].name + "_force_N", wallForceNow_[w]);
+    h.emplace_back(walls_[w].name + "_force_" + unit, turn * wallForceNow_[w]);
   return h;
 }
 
-PhaseSeconds Solver::phaseSeconds() const {
+template <int Dim>
+PhaseSeconds Solver<Dim>::phaseSeconds() const {
   return {{"elements", times_.elements},
           {"contact", times_.contact},
           {"integration", times_.integration}};
 }
 
-std::size_t Solver::memoryBytes() const {
+template <int Dim>
+std::size_t Solver<Dim>::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(x_) + bytes(v_) + bytes(a_) + bytes(m_) + bytes(nodeSize_) + bytes(nodeBody_) +
          bytes(constraint_) + bytes(id_) + bytes(nodeRho_) + bytes(nodeDamage_) + bytes(hex_) +
@@ -603,5 +702,8 @@ std::size_t Solver::memoryBytes() const {
          bytes(x0_) + bytes(offsets_) + bytes(entries_) + bytes(fWall_) + bytes(fWallOld_) +
          bytes(wallRow_);
 }
+
+template class Solver<2>;
+template class Solver<3>;
 
 }  // namespace shatter::fem

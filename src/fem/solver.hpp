@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// Explicit Lagrangian finite elements in 3D: eight-node hexahedra with one-point integration and
-// Flanagan-Belytschko hourglass control (Flanagan & Belytschko 1981, "A uniform strain
-// hexahedron and quadrilateral with orthogonal hourglass control", IJNME 17:679-706).
+// Explicit Lagrangian finite elements: eight-node hexahedra (3D) and four-node quadrilaterals
+// (2D, plane strain or axisymmetric) with one-point integration and Flanagan-Belytschko hourglass
+// control (Flanagan & Belytschko 1981, "A uniform strain hexahedron and quadrilateral with
+// orthogonal hourglass control", IJNME 17:679-706). The hexahedron is described first; the
+// quadrilateral is the same element one dimension down (fem/element.hpp), with the differences
+// listed at the end.
 //
 // - Kinematics (FB section 3): the mean gradient of each shape function over the element,
 //   B_a = (1/V) integral grad N_a dV = (1/V) dV/dx_a, exact for any trilinear hexahedron; V is a
@@ -56,6 +59,22 @@
 //   nodes within an element of the wall. The work the nodes do on the walls (the springs' energy,
 //   less what a moving wall put in) is the energy balance's boundary term, and each wall's force is
 //   in the history.
+// - The quadrilateral (Solver<2>): A and dA/dx_a take the place of V and dV/dx_a, l = sqrt(A),
+//   l_e = A / (longest side); its one hourglass mode has Gamma = (1, -1, 1, -1) with
+//     viscous:   Q = kappa rho c l q (the damping rate per mode 16 kappa c / l, as the
+//                hexahedron's),
+//     stiffness: dQ/dt = kappa E (sum_a |dA/dx_a|^2) / (24 A) q (a square's element bending
+//                u_x = phi xi eta, energy (2/3) E phi^2 per unit thickness with q = 4 phi, gets
+//                the stiffness E / 12 at kappa = 1).
+//   Plane strain: D_zz = 0, forces per metre of thickness. Axisymmetric (Options::axisymmetric,
+//   (r, z) = (x, y)): quantities per radian. The hoop rate is D_thth = v_r / r at the element's
+//   centre (the means of its nodes' v_r and r), so a uniform strain is exact; the element's
+//   volume per radian is V = r A (r its nodes' mean radius), its mass rho_0 V_0; the virtual power
+//   V sigma : D gives the forces f_a = -r sigma_rz-block dA/dx_a - (A / 4) sigma_thth e_r (the
+//   uniform-hydrostatic patch: interior nodes feel no force on any mesh of rectangles), and the
+//   hourglass forces take the factor r. The axis is the deck's roller plane x = 0.
+// - Contact in 2D: node to segment, the segments the exposed edges of live elements, with the
+//   same rules as the triangles in 3D.
 // - Parallel: the element loop writes only its own entries, nodes gather their elements' forces
 //   in a fixed order, so results do not depend on the thread count.
 #pragma once
@@ -64,6 +83,7 @@
 #include <string>
 #include <vector>
 
+#include "fem/element.hpp"
 #include "fem/hex_mesh.hpp"
 #include "fem/options.hpp"
 #include "material/material.hpp"
@@ -71,14 +91,20 @@
 
 namespace shatter::fem {
 
-class Solver final : public BodySolver<3> {
+template <int Dim>
+class Solver final : public BodySolver<Dim> {
  public:
+  using V = Vec<Dim>;
+  static constexpr int kNodes = Element<Dim>::kNodes, kModes = Element<Dim>::kModes;
+  static constexpr int kFacetNodes = Element<Dim>::kFacetNodes;
+  static constexpr std::uint8_t kAll = (1u << Dim) - 1;  // every velocity component held
+
   Solver(const Options& options, std::vector<Material> materials,
          std::vector<std::string> bodyNames);
 
   // Adds body `body` meshed by `mesh`, of element size `size` (m), moving at `velocity` with
   // specific internal energy `e0`.
-  void addBody(const HexMesh& mesh, int body, int material, const Vec3& velocity, double e0,
+  void addBody(const FeMesh<Dim>& mesh, int body, int material, const V& velocity, double e0,
                double size);
   // Holds the normal velocity (or, `fixed`, every component) of the nodes within 1e-6 of the
   // element size of the plane x_axis = position.
@@ -99,8 +125,8 @@ class Solver final : public BodySolver<3> {
 
   std::vector<FieldView> fields() const override;
   CellView cells() const override;
-  PointView<3> points() const override;
-  MotionView<3> motion() override;
+  PointView<Dim> points() const override;
+  MotionView<Dim> motion() override;
   void save(ArchiveWriter& out) const override;
   void restore(const ArchiveReader& in, double time, double dt, long steps) override;
   EnergyTerms energy() const override;
@@ -113,12 +139,12 @@ class Solver final : public BodySolver<3> {
   // Inspection (tests, benchmarks).
   std::size_t nodeCount() const { return x_.size(); }
   std::size_t elementCount() const { return hex_.size(); }
-  const std::vector<Vec3>& positions() const { return x_; }
-  std::vector<Vec3>& velocities() { return v_; }
-  const std::vector<Vec3>& accelerations() const { return a_; }
+  const std::vector<V>& positions() const { return x_; }
+  std::vector<V>& velocities() { return v_; }
+  const std::vector<V>& accelerations() const { return a_; }
   const PointState& state(std::size_t e) const { return state_[e]; }
   PointState& state(std::size_t e) { return state_[e]; }
-  double volume(std::size_t e) const;  // current volume, m^3
+  double volume(std::size_t e) const;  // current volume, m^3 (2D: m^2, or m^3 per radian)
   double hourglassEnergy() const;      // work done against the hourglass forces, J
 
  private:
@@ -136,10 +162,11 @@ class Solver final : public BodySolver<3> {
   std::vector<std::string> bodyNames_;
   std::vector<double> youngs_;  // Young's modulus of each material, Pa (hourglass stiffness)
   bool erosion_ = false;        // a material has erosion criteria (the energy history's column)
+  bool axisymmetric_ = false;   // 2D: the meridian plane, quantities per radian
 
   // Nodes.
-  std::vector<Vec3> x_, v_, a_;
-  std::vector<Vec3> x0_;  // initial positions (the principal-strain erosion criterion)
+  std::vector<V> x_, v_, a_;
+  std::vector<V> x0_;  // initial positions (the principal-strain erosion criterion)
   std::vector<double> m_, nodeSize_;
   std::vector<std::int32_t> nodeBody_;
   std::vector<std::uint8_t> constraint_;  // bit d: velocity component d held at zero
@@ -147,33 +174,34 @@ class Solver final : public BodySolver<3> {
   std::vector<double> nodeRho_, nodeDamage_;  // published for gauges
 
   // Elements.
-  std::vector<std::array<int, 8>> hex_;
+  std::vector<std::array<int, kNodes>> hex_;
   std::vector<std::int32_t> material_, body_;
   std::vector<double> volume0_, mass_, rho_, dtElement_, hourglassWork_, damage_;
   std::vector<PointState> state_;
-  std::vector<std::array<Vec3, 8>> force_;
-  std::vector<std::array<Vec3, 4>> hourglassQ_;  // the stiffness form's integrated Q_alpha
-  std::vector<std::uint8_t> bad_;                // 1 inverted, 2 non-finite stress or energy
-  std::vector<std::uint8_t> eroded_;             // 1: deleted by its material's criteria
-  std::vector<double> erodedEnergy_;             // its internal energy when it went, J
+  std::vector<std::array<V, kNodes>> force_;
+  std::vector<std::array<V, kModes>> hourglassQ_;  // the stiffness form's integrated Q_alpha
+  std::vector<std::uint8_t> bad_;                  // 1 inverted, 2 non-finite stress or energy
+  std::vector<std::uint8_t> eroded_;               // 1: deleted by its material's criteria
+  std::vector<double> erodedEnergy_;               // its internal energy when it went, J
 
-  // Contact (fem/contact.cpp): the surface triangles (two per exposed face of a live element,
-  // outward), the nodes on them, and per surface node the face it is pushed out of.
+  // Contact (fem/contact.cpp): the surface facets (3D: two triangles per exposed face of a live
+  // element; 2D: its exposed edges; outward), the nodes on them, and per surface node the facet it
+  // is pushed out of.
   struct Contact {
     int node = -1, tri = -1;
-    Vec3 weight, normal;  // barycentric weights of the projection on the face; its unit normal
-    double depth = 0;     // m
+    V weight, normal;  // barycentric weights of the projection on the facet; its unit normal
+    double depth = 0;  // m
   };
   bool contactActive_ = false;  // two or more bodies
   bool surfaceDirty_ = true;    // an element eroded since the surface was made
   double maxSize_ = 0;          // the largest element size, m
-  std::vector<std::array<int, 3>> surfaceTri_;
+  std::vector<std::array<int, kFacetNodes == 4 ? 3 : 2>> surfaceTri_;
   std::vector<std::uint8_t> surfaceNode_;
   std::vector<std::int32_t> surfaceNodes_;
   std::vector<std::pair<std::uint64_t, std::int32_t>> cellTris_;
   std::vector<Contact> nodeContact_;
-  std::vector<Vec3> fContact_, fContactOld_, dx_;  // contact forces now and before; dt v
-  std::vector<double> contactStiffness_;           // contact_penalty E h per node, N/m
+  std::vector<V> fContact_, fContactOld_, dx_;  // contact forces now and before; dt v
+  std::vector<double> contactStiffness_;        // contact_penalty E h per node, N/m
   // Per body: the factor min(1, E of the stiffest other body / its own E) on its nodes' springs
   // against other bodies (walls use contactStiffness_ as it is).
   std::vector<double> contactSoftening_;
@@ -190,12 +218,12 @@ class Solver final : public BodySolver<3> {
     std::string name;
   };
   std::vector<Wall> walls_;
-  std::vector<double> wallForceNow_;    // per wall: the nodes' push on it, N
-  std::vector<Vec3> fWall_, fWallOld_;  // per node: the walls' force now and before
-  std::vector<double> wallRow_;         // per node: the walls' springs (time step), N/m
-  double wallWork_ = 0;                 // work the nodes did on the walls, J
+  std::vector<double> wallForceNow_;  // per wall: the nodes' push on it, N
+  std::vector<V> fWall_, fWallOld_;   // per node: the walls' force now and before
+  std::vector<double> wallRow_;       // per node: the walls' springs (time step), N/m
+  double wallWork_ = 0;               // work the nodes did on the walls, J
 
-  // Gather lists: node n's element corners entries_[offsets_[n] .. offsets_[n+1]) as 8 e + k.
+  // Gather lists: node n's element corners entries_[offsets_[n] .. offsets_[n+1]) as kNodes e + k.
   std::vector<std::int32_t> offsets_, entries_;
 
   mutable std::vector<double> fieldCache_;
@@ -205,5 +233,8 @@ class Solver final : public BodySolver<3> {
   };
   mutable Times times_;
 };
+
+extern template class Solver<2>;
+extern template class Solver<3>;
 
 }  // namespace shatter::fem

@@ -266,12 +266,14 @@ Config readDeck(const std::string& path) {
     if (b.solver == "fem") {
       // Refused here, so that `shatter check` refuses them too.
       const YAML::Node sn = n["solver"];
-      if (D != 3 || cfg.axisymmetric)
-        r.fail(sn, "solver fem runs in 3D (hex8 elements): the deck needs dimension: 3");
+      if (D == 1)
+        r.fail(sn,
+               "solver fem runs in 2D (quad4, plane strain or axisymmetric) or 3D (hex8): the "
+               "deck needs dimension: 2, axisymmetric or 3");
       if (const auto* sphere = std::get_if<SphereSpec>(&b.shape); sphere && sphere->innerRadius > 0)
         r.fail(sn,
-               "an FEM body is a box, a cylinder or a solid sphere (hex8 meshes); a hollow "
-               "sphere is not meshed yet");
+               "an FEM body is a box, a cylinder or a solid sphere (hex8 or quad4 meshes); a "
+               "hollow sphere or ring is not meshed yet");
     }
     cfg.bodies.push_back(b);
   }
@@ -510,7 +512,7 @@ Config readDeck(const std::string& path) {
   // An FEM body's mesh is made and checked now (clipped by the planes), so that `shatter check`
   // refuses what the run would; after the size limits, which refuse a mesh too large to make.
   for (const auto& b : cfg.bodies)
-    if (b.solver == "fem") fem::meshBody(cfg, b);
+    if (b.solver == "fem") fem::checkBodyMesh(cfg, b);
   cfg.warnings = deckWarnings(cfg);
   return cfg;
 }

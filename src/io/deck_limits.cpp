@@ -118,8 +118,8 @@ SizeEstimate checkDeckLimits(const Config& cfg) {
                              axisName(d) + ", faster than light",
                          b.where);
     const double cells = std::max(1.0, measure(b.shape, dim) / std::pow(b.resolution, dim));
-    // An FDEM body's triangles: two per square of its element size; an FEM body's hexahedra: one
-    // per cube.
+    // An FDEM body's triangles: two per square of its element size; an FEM body's hexahedra
+    // (quadrilaterals in 2D): one per cube (square).
     const bool meshed = b.solver == "fdem" || b.solver == "fem";
     const double points = b.solver == "fdem" ? 2 * cells : cells;
     (meshed ? size.elements : size.particles) += points;

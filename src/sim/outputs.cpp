@@ -47,8 +47,8 @@ void writeFrame(const fs::path& out, const Simulation<Dim>& sim,
 }
 
 template <int Dim>
-void writeHistories(const fs::path& out, const RunState<Dim>& rs) {
-  const char* unit = Dim == 3 ? "J" : Dim == 2 ? "J_per_m" : "J_per_m2";
+void writeHistories(const fs::path& out, const RunState<Dim>& rs, bool axisymmetric) {
+  const char* unit = Dim == 3 || axisymmetric ? "J" : Dim == 2 ? "J_per_m" : "J_per_m2";
   const std::string u = std::string("_") + unit;
   std::string header = "time_s";
   for (const auto& name : rs.energyNames) header += "," + name + u;
@@ -91,7 +91,7 @@ void recordEnergy(const Simulation<Dim>& sim, RunState<Dim>& rs) {
 #define SHATTER_OUTPUTS(D)                                                    \
   template void writeFrame<D>(const fs::path&, const Simulation<D>&,          \
                               const std::vector<std::string>&, RunState<D>&); \
-  template void writeHistories<D>(const fs::path&, const RunState<D>&);       \
+  template void writeHistories<D>(const fs::path&, const RunState<D>&, bool); \
   template void recordEnergy<D>(const Simulation<D>&, RunState<D>&);
 SHATTER_OUTPUTS(1)
 SHATTER_OUTPUTS(2)

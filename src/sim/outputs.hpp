@@ -16,9 +16,10 @@ template <int Dim>
 void writeFrame(const std::filesystem::path& out, const Simulation<Dim>& sim,
                 const std::vector<std::string>& fields, RunState<Dim>& rs);
 
-// energy.csv and gauges/NAME.csv.
+// energy.csv and gauges/NAME.csv. Energies are per metre in plane strain (per m^2 in 1D); an
+// axisymmetric run's are full-body values (the solvers multiply their per-radian sums by 2 pi).
 template <int Dim>
-void writeHistories(const std::filesystem::path& out, const RunState<Dim>& rs);
+void writeHistories(const std::filesystem::path& out, const RunState<Dim>& rs, bool axisymmetric);
 
 // Appends (time, kinetic, internal, total) to the energy history.
 template <int Dim>

@@ -178,7 +178,7 @@ int runDim(const Config& cfg, const RunOptions& opt) {
       }
       if (policy.due(sim.steps())) {
         writeCheckpoint(checkpoint, cfg, sim, rs);
-        writeHistories(out, rs);
+        writeHistories(out, rs, cfg.axisymmetric);
       }
       progress.update(sim.time(), sim.dt(), sim.steps());
       if (gInterrupted) {
@@ -210,7 +210,7 @@ int runDim(const Config& cfg, const RunOptions& opt) {
   try {
     if (outcome.code == 0 || outcome.code == 130)
       writeLastOutputs(out, checkpoint, cfg, sim, rs, outcome.code);
-    writeHistories(out, rs);
+    writeHistories(out, rs, cfg.axisymmetric);
     const auto summary = makeSummary(cfg, sim, rs, outcome);
     writeFileAtomically((out / "summary.json").string(),
                         [&](std::ostream& s) { s << summary.dump(2) << '\n'; });

@@ -32,11 +32,13 @@ std::unique_ptr<BodySolver<Dim>> buildFdem(const Config& cfg, const std::vector<
 template <int Dim>
 std::unique_ptr<BodySolver<Dim>> buildFem(const Config& cfg, const std::vector<int>& bodies,
                                           std::int64_t firstId) {
-  if constexpr (Dim == 3) {
-    return fem::buildSolver(cfg, bodies, firstId);
+  if constexpr (Dim >= 2) {
+    return fem::buildSolver<Dim>(cfg, bodies, firstId);
   } else {
-    throw InputError("solver fem runs in 3D (hex8 elements): the deck needs dimension: 3",
-                     cfg.bodies[bodies.front()].where);
+    throw InputError(
+        "solver fem runs in 2D (quad4, plane strain or axisymmetric) or 3D (hex8): "
+        "the deck needs dimension: 2, axisymmetric or 3",
+        cfg.bodies[bodies.front()].where);
   }
 }
 
@@ -55,12 +57,14 @@ std::map<std::string, SolverEntry>& registry() {
                  buildFdem<1>,
                  buildFdem<2>,
                  buildFdem<3>};
-    m["fem"] = {"fem",
-                "explicit Lagrangian finite elements: hex8, one-point, hourglass control (3D)",
-                fem::Solver::fieldNames(),
-                buildFem<1>,
-                buildFem<2>,
-                buildFem<3>};
+    m["fem"] = {
+        "fem",
+        "explicit Lagrangian finite elements: hex8 (3D), quad4 (2D, axisymmetric), one-point, "
+        "hourglass control",
+        fem::Solver<3>::fieldNames(),
+        buildFem<1>,
+        buildFem<2>,
+        buildFem<3>};
     return m;
   }();
   return entries;

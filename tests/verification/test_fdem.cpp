@@ -10,6 +10,7 @@
 
 #include "fdem/mesh.hpp"
 #include "fdem/solver.hpp"
+#include "support/wave_probe.hpp"
 
 namespace shatter::fdem {
 namespace {
@@ -81,31 +82,8 @@ double measuredWaveSpeed(bool joints, bool unstructured) {
   s.addPlane(1, width, false);
   s.finalise(0);
   s.initialise();
-  // Half-amplitude crossing times at two probes: their difference removes the start-up.
   const double probes[2] = {0.3 * length, 0.7 * length};
-  std::vector<std::size_t> near[2];
-  for (int k = 0; k < 2; ++k)
-    for (std::size_t n = 0; n < s.nodeCount(); ++n)
-      if (std::abs(s.positions()[n].x() - probes[k]) < 0.6 * size) near[k].push_back(n);
-  double crossing[2] = {0, 0}, previous[2] = {-v0, -v0};
-  double t = 0, tPrev = 0;
-  while (crossing[1] == 0 && t < 2 * length / 5000.0) {
-    const double dt = s.stableStep();
-    s.drift(dt);
-    s.evaluate(t + dt, dt);
-    s.kick(t + dt, dt);
-    t += dt;
-    for (int k = 0; k < 2; ++k) {
-      double v = 0;
-      for (const auto n : near[k]) v += s.velocities()[n].x();
-      v /= static_cast<double>(near[k].size());
-      if (crossing[k] == 0 && v > -0.5 * v0)  // interpolate the half-amplitude crossing
-        crossing[k] = tPrev + (t - tPrev) * (-0.5 * v0 - previous[k]) / (v - previous[k]);
-      previous[k] = v;
-    }
-    tPrev = t;
-  }
-  return (probes[1] - probes[0]) / (crossing[1] - crossing[0]);
+  return test::frontSpeed(s, probes, 0.6 * size, v0, 2 * length / 5000.0);
 }
 
 double planeStrainSpeed() {

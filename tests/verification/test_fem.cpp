@@ -15,25 +15,14 @@
 #include "sim/setup.hpp"
 #include "sph/solver.hpp"
 #include "support/deck.hpp"
+#include "support/fem_helpers.hpp"
+#include "support/wave_probe.hpp"
 
 namespace shatter::fem {
 namespace {
 
-Material elastic(double rho, double E, double nu) {
-  Material m;
-  m.name = "elastic";
-  m.rho0 = rho;
-  m.eos = LinearEos{rho, E / (3 * (1 - 2 * nu))};
-  m.strength = ElasticStrength{E / (2 * (1 + nu))};
-  return m;
-}
-
-void step(Solver& s, double& t, double dt) {
-  s.drift(dt);
-  s.evaluate(t + dt, dt);
-  s.kick(t + dt, dt);
-  t += dt;
-}
+using test::elastic;
+using test::step;
 
 TEST(Fem, VolumeDerivativeTablesMatchTheIntegralOfTheShapeFunctions) {
   // C_abc = integral of dN_a/dxi dN_b/deta dN_c/dzeta over the parent cube (2-point Gauss is
@@ -76,7 +65,7 @@ TEST(Fem, VolumeDerivativeTablesMatchTheIntegralOfTheShapeFunctions) {
 
 TEST(Fem, HexMeshesAreValidAndCylindersKeepTheirVolume) {
   const HexMesh box = boxMesh(Vec3(0, 0, 0), Vec3(3e-3, 2e-3, 1e-3), 0.5e-3);
-  EXPECT_EQ(box.hexes.size(), 6u * 4 * 2);
+  EXPECT_EQ(box.elements.size(), 6u * 4 * 2);
   EXPECT_NO_THROW(checkHexMesh(box, "box", {}));
   // The O-grid's polygon of 8 m edges inscribed in the circle has the area
   // (8 m / 2) R^2 sin(2 pi / (8 m)) when its rim nodes are evenly spaced; the blend spaces them
@@ -84,7 +73,7 @@ TEST(Fem, HexMeshesAreValidAndCylindersKeepTheirVolume) {
   const double R = 3.8e-3, L = 10e-3, size = 0.5e-3;
   const HexMesh cyl = cylinderMesh(Vec3(0, 0, 0), Vec3(0, 0, 1), R, L, size);
   EXPECT_NO_THROW(checkHexMesh(cyl, "cylinder", {}));
-  Solver s(Options{}, {elastic(8960, 124e9, 0.34)}, {"cylinder"});
+  Solver<3> s(Options{}, {elastic(8960, 124e9, 0.34)}, {"cylinder"});
   s.addBody(cyl, 0, 0, Vec3::Zero(), 0, size);
   s.finalise(0);
   double V = 0;
@@ -96,13 +85,13 @@ TEST(Fem, HexMeshesAreValidAndCylindersKeepTheirVolume) {
   HexMesh quarter = cyl;
   clipMesh(quarter, 0, 0.0, 1, size, "quarter", {});
   clipMesh(quarter, 1, 0.0, 1, size, "quarter", {});
-  EXPECT_EQ(4 * quarter.hexes.size(), cyl.hexes.size());
+  EXPECT_EQ(4 * quarter.elements.size(), cyl.elements.size());
   // A plane off the grid lines cuts elements: refused.
   HexMesh cut = cyl;
   EXPECT_THROW(clipMesh(cut, 0, 0.3e-3, 1, size, "cut", {}), InputError);
   // An inverted element is refused with its id.
   HexMesh bad = box;
-  std::swap(bad.hexes[5][0], bad.hexes[5][4]);
+  std::swap(bad.elements[5][0], bad.elements[5][4]);
   try {
     checkHexMesh(bad, "bad", {});
     ADD_FAILURE() << "an inverted element was accepted";
@@ -121,16 +110,16 @@ TEST(Fem, SphereMeshIsValidAndItsVolumeConvergesAtSecondOrder) {
   for (const int m : {4, 8, 16}) {
     const double size = R / m;
     const HexMesh ball = sphereMesh(Vec3(1e-3, -2e-3, 3e-3), R, size);
-    EXPECT_EQ(ball.hexes.size(), static_cast<std::size_t>(8 * m * m * m));
+    EXPECT_EQ(ball.elements.size(), static_cast<std::size_t>(8 * m * m * m));
     EXPECT_NO_THROW(checkHexMesh(ball, "sphere", {}));
-    Solver s(Options{}, {elastic(7850, 200e9, 0.29)}, {"sphere"});
+    Solver<3> s(Options{}, {elastic(7850, 200e9, 0.29)}, {"sphere"});
     s.addBody(ball, 0, 0, Vec3::Zero(), 0, size);
     s.finalise(0);
     double V = 0;
     for (std::size_t e = 0; e < s.elementCount(); ++e) V += s.volume(e);
     const double exact = 4.0 / 3.0 * M_PI * R * R * R;
     std::printf("sphere mesh, m = %d (%zu elements): volume %.6f of the sphere's\n", m,
-                ball.hexes.size(), V / exact);
+                ball.elements.size(), V / exact);
     EXPECT_LT(V, exact);
     errors.push_back(1 - V / exact);
   }
@@ -139,7 +128,7 @@ TEST(Fem, SphereMeshIsValidAndItsVolumeConvergesAtSecondOrder) {
   HexMesh quarter = sphereMesh(Vec3::Zero(), R, R / 4);
   clipMesh(quarter, 0, 0.0, 1, R / 4, "quarter", {});
   clipMesh(quarter, 1, 0.0, 1, R / 4, "quarter", {});
-  EXPECT_EQ(4 * quarter.hexes.size(), 8u * 4 * 4 * 4);
+  EXPECT_EQ(4 * quarter.elements.size(), 8u * 4 * 4 * 4);
   EXPECT_NO_THROW(checkHexMesh(quarter, "quarter", {}));
 }
 
@@ -159,7 +148,7 @@ TEST(Fem, PatchTestUniformStrainIsExactOnADistortedMesh) {
   for (const auto hourglass : {Hourglass::Viscous, Hourglass::Stiffness}) {
     Options o;
     o.hourglass = hourglass;
-    Solver s(o, {elastic(7800, 200e9, 0.3)}, {"patch"});
+    Solver<3> s(o, {elastic(7800, 200e9, 0.3)}, {"patch"});
     s.addBody(mesh, 0, 0, Vec3::Zero(), 0, size);
     s.finalise(0);
     s.initialise();
@@ -194,7 +183,7 @@ TEST(Fem, PatchTestUniformStrainIsExactOnADistortedMesh) {
 TEST(Fem, LongitudinalWaveSpeedWithinOnePercent) {
   const double length = 0.08, width = 1e-3, size = 0.5e-3, v0 = 10;
   const double E = 200e9, nu = 0.3, rho = 7800;
-  Solver s(Options{}, {elastic(rho, E, nu)}, {"bar"});
+  Solver<3> s(Options{}, {elastic(rho, E, nu)}, {"bar"});
   s.addBody(boxMesh(Vec3(0, 0, 0), Vec3(length, width, width), size), 0, 0, Vec3(-v0, 0, 0), 0,
             size);
   s.addPlane(0, 0.0, true);
@@ -202,27 +191,9 @@ TEST(Fem, LongitudinalWaveSpeedWithinOnePercent) {
   s.finalise(0);
   s.initialise();
   const double probes[2] = {0.3 * length, 0.7 * length};
-  std::vector<std::size_t> near[2];
-  for (int k = 0; k < 2; ++k)
-    for (std::size_t n = 0; n < s.nodeCount(); ++n)
-      if (std::abs(s.positions()[n].x() - probes[k]) < 0.1 * size) near[k].push_back(n);
-  double crossing[2] = {0, 0}, previous[2] = {-v0, -v0};
-  double t = 0;
-  while (crossing[1] == 0 && t < 2 * length / 5000.0) {
-    const double tPrev = t;
-    step(s, t, s.stableStep());
-    for (int k = 0; k < 2; ++k) {
-      double v = 0;
-      for (const auto n : near[k]) v += s.velocities()[n].x();
-      v /= static_cast<double>(near[k].size());
-      if (crossing[k] == 0 && v > -0.5 * v0)
-        crossing[k] = tPrev + (t - tPrev) * (-0.5 * v0 - previous[k]) / (v - previous[k]);
-      previous[k] = v;
-    }
-  }
+  const double c = test::frontSpeed(s, probes, 0.1 * size, v0, 2 * length / 5000.0);
   const double K = E / (3 * (1 - 2 * nu)), G = E / (2 * (1 + nu));
   const double exact = std::sqrt((K + 4 * G / 3) / rho);
-  const double c = (probes[1] - probes[0]) / (crossing[1] - crossing[0]);
   std::printf("hex8 uniaxial strain: wave %.1f m/s, sqrt((K + 4G/3)/rho) = %.1f m/s (%+.2f %%)\n",
               c, exact, 100 * (c / exact - 1));
   EXPECT_NEAR(c / exact, 1.0, 0.01);
@@ -237,7 +208,7 @@ void cantilever(Hourglass hourglass, double& worstHourglassShare, double& energy
   Options o;
   o.hourglass = hourglass;
   o.linearViscosity = o.quadraticViscosity = 0;  // an elastic test: no bulk viscosity
-  Solver s(o, {elastic(7800, 200e9, 0.3)}, {"beam"});
+  Solver<3> s(o, {elastic(7800, 200e9, 0.3)}, {"beam"});
   s.addBody(boxMesh(Vec3(0, 0, 0), Vec3(L, h, h), size), 0, 0, Vec3::Zero(), 0, size);
   s.addPlane(0, 0.0, true);
   s.finalise(0);
@@ -291,7 +262,7 @@ TEST(Fem, FreeBodyConservesMomentumAndEnergy) {
   const double size = 1e-3;
   Options o;
   o.linearViscosity = o.quadraticViscosity = 0;
-  Solver s(o, {elastic(2700, 70e9, 0.33)}, {"block"});
+  Solver<3> s(o, {elastic(2700, 70e9, 0.33)}, {"block"});
   s.addBody(boxMesh(Vec3(0, 0, 0), Vec3(10e-3, 6e-3, 4e-3), size), 0, 0, Vec3::Zero(), 0, size);
   s.finalise(0);
   for (std::size_t n = 0; n < s.nodeCount(); ++n) {
@@ -325,7 +296,7 @@ TEST(Fem, FreeBodyConservesMomentumAndEnergy) {
 TEST(Fem, TaylorBarLengthAgreesWithSphWithinThreePercent) {
   Config cfg =
       readDeck(std::string(SHATTER_SOURCE_DIR) + "/examples/taylor-bar-copper-fem-3d-quarter.yaml");
-  auto fem = buildSolver(cfg, {0}, 0);
+  auto fem = fem::buildSolver<3>(cfg, {0}, 0);
   fem->initialise();
   const double e0 = fem->energy().total();
   double t = 0;
@@ -379,7 +350,7 @@ TEST(Fem, ErosionKeepsMassAndClosesTheEnergyBalance) {
       readDeck(std::string(SHATTER_SOURCE_DIR) + "/examples/taylor-bar-copper-fem-3d-quarter.yaml");
   cfg.materials[0].erosion.plasticStrain = 1.0;
   cfg.bodies[0].resolution = 1e-3;  // 1 mm: 416 elements, quick under the sanitizers too
-  auto fem = buildSolver(cfg, {0}, 0);
+  auto fem = fem::buildSolver<3>(cfg, {0}, 0);
   fem->initialise();
   const EnergyTerms e0 = fem->energy();
   ASSERT_TRUE(e0.hasErosion);
@@ -412,7 +383,7 @@ TEST(Fem, PrincipalStrainErosionDeletesTheElementWhenItPassesTheCriterion) {
   m.erosion.principalStrain = 0.2;
   Options o;
   o.hourglassCoefficient = 0;
-  Solver s(o, {m}, {"cube"});
+  Solver<3> s(o, {m}, {"cube"});
   s.addBody(boxMesh(Vec3(0, 0, 0), Vec3(1e-3, 1e-3, 1e-3), 1e-3), 0, 0, Vec3::Zero(), 0, 1e-3);
   s.finalise(0);
   const double rate = 1e4;  // 1/s: v_x = rate x_0 keeps the stretch 1 + rate t
@@ -461,7 +432,7 @@ double twoBlockImpact(double penalty, double& worstMomentum, double vFinal[2],
   Options o;
   o.linearViscosity = o.quadraticViscosity = 0;  // elastic: no bulk viscosity
   o.contactPenalty = penalty;
-  Solver s(o, {left, right}, {"left", "right"});
+  Solver<3> s(o, {left, right}, {"left", "right"});
   // A gap of a tenth of an element between them; the right block is narrower (its edges land on
   // the left block's face).
   s.addBody(boxMesh(Vec3(-6e-3, 0, 0), Vec3(-0.05e-3, 4e-3, 4e-3), size), 0, 0, Vec3(v0, 0, 0), 0,
@@ -553,7 +524,7 @@ double blockOnWall(double wallVelocity, double penalty) {
   Options o;
   o.linearViscosity = o.quadraticViscosity = 0;  // elastic: no bulk viscosity
   o.contactPenalty = penalty;
-  Solver s(o, {elastic(7850, 200e9, 0.0)}, {"block"});
+  Solver<3> s(o, {elastic(7850, 200e9, 0.0)}, {"block"});
   s.addBody(boxMesh(Vec3(0, 0, 0), Vec3(L, 2e-3, 2e-3), size), 0, 0, Vec3(-v0, 0, 0), 0, size);
   s.addWall(0, 0.0, wallVelocity, 1, "anvil");
   s.finalise(0);
@@ -625,7 +596,7 @@ boundaries:
   - {type: stonewall, plane: z = 0, name: anvil}
 fem: {contact_penalty: 0.1, hourglass: )") +
                                     hourglass + "}\n");
-    auto fem = buildSolver(cfg, {0}, 0);
+    auto fem = fem::buildSolver<3>(cfg, {0}, 0);
     fem->initialise();
     const EnergyTerms e0 = fem->energy();
     double t = 0, worst = 0;
@@ -677,7 +648,7 @@ TEST(Fem, StonewallFrictionBoundsTheTangentialImpulseInBothSolvers) {
       "    velocity: [5 m/s, -10 m/s]\n"
       "boundaries:\n  - {type: stonewall, plane: y = 0, friction: 0.1}\n";
   // FEM
-  auto fem = buildSolver(test::deckFromText(femDeck), {0}, 0);
+  auto fem = fem::buildSolver<3>(test::deckFromText(femDeck), {0}, 0);
   fem->initialise();
   const EnergyTerms f0 = fem->energy();
   double t = 0;
@@ -745,7 +716,7 @@ fem: {contact_penalty: 0.1, contact_friction: )") +
     double scale = 0, energyError = 0, contactShare = 0;
   };
   const auto run = [&](const char* friction) {
-    auto fem = buildSolver(test::deckFromText(deck(friction)), {0, 1}, 0);
+    auto fem = fem::buildSolver<3>(test::deckFromText(deck(friction)), {0, 1}, 0);
     fem->initialise();
     const auto momenta = [&] {
       const PointView<3> p = fem->points();

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: Apache-2.0
+// The element of the FEM solver in each dimension: the eight-node hexahedron (3D, fem/hex8.hpp)
+// and the four-node quadrilateral (2D: plane strain, or axisymmetric in the meridian plane).
+// Both are one-point elements with Flanagan-Belytschko hourglass control (Flanagan &
+// Belytschko 1981, IJNME 17:679-706; the quadrilateral is their section 5).
+//
+// The quadrilateral (nodes 0-3 counter-clockwise, VTK type 9): its area is half the cross
+// product of its diagonals, A = (1/2) (x_2 - x_0) x (x_3 - x_1), so the area derivatives are
+//   dA/dx_0 = -(1/2) perp(d_2), dA/dx_2 = (1/2) perp(d_2), dA/dx_1 = -(1/2) perp(d_1) ...
+// with d_1 = x_2 - x_0, d_2 = x_3 - x_1 and perp(a, b) = (b, -a); B_a = dA/dx_a / A is the mean
+// shape-function gradient over the element (FB eq. 15), exact for any bilinear quadrilateral.
+// Its one hourglass base vector is Gamma = (1, -1, 1, -1) (xi eta at the nodes).
+#pragma once
+#include <array>
+#include <cmath>
+
+#include "core/types.hpp"
+#include "fem/hex8.hpp"
+
+namespace shatter::fem {
+
+template <int Dim>
+struct Element;
+
+template <>
+struct Element<3> {
+  static constexpr int kNodes = 8, kModes = 4, kVtkType = 12;
+  // Outward faces (counter-clockwise seen from outside): the contact surface.
+  static constexpr int kFacets = 6, kFacetNodes = 4;
+  static constexpr int kFacet[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                       {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  static const std::array<double, 8>& gamma(int mode) { return hex8::kGamma[mode]; }
+  static double gradients(const Vec3 (&x)[8], Vec3 (&B)[8]) { return hex8::volumeGradients(x, B); }
+  // The characteristic length of the time step: the volume over the largest face area (half the
+  // norm of the cross product of the face's diagonals).
+  static double characteristicLength(const Vec3 (&x)[8], double V) {
+    double a = 0;
+    for (const auto& f : kFacet)
+      a = std::max(a, (x[f[2]] - x[f[0]]).cross(x[f[3]] - x[f[1]]).squaredNorm());
+    return V / (0.5 * std::sqrt(a));
+  }
+};
+
+template <>
+struct Element<2> {
+  static constexpr int kNodes = 4, kModes = 1, kVtkType = 9;
+  // Outward edges of a counter-clockwise quadrilateral: the outward normal of edge (a, b) is
+  // perp(x_b - x_a).
+  static constexpr int kFacets = 4, kFacetNodes = 2;
+  static constexpr int kFacet[4][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+  static const std::array<double, 4>& gamma(int) {
+    static constexpr std::array<double, 4> g{1, -1, 1, -1};
+    return g;
+  }
+  static Vec2 perp(const Vec2& a) { return Vec2(a.y(), -a.x()); }
+  // dA/dx_a into B; returns the area A.
+  static double gradients(const Vec2 (&x)[4], Vec2 (&B)[4]) {
+    const Vec2 d1 = x[2] - x[0], d2 = x[3] - x[1];
+    B[0] = -0.5 * perp(d2), B[2] = 0.5 * perp(d2);
+    B[1] = 0.5 * perp(d1), B[3] = -0.5 * perp(d1);
+    return 0.5 * (d1.x() * d2.y() - d1.y() * d2.x());
+  }
+  // The area over the longest side: a rectangle's shorter side.
+  static double characteristicLength(const Vec2 (&x)[4], double A) {
+    double s = 0;
+    for (const auto& f : kFacet) s = std::max(s, (x[f[1]] - x[f[0]]).squaredNorm());
+    return A / std::sqrt(s);
+  }
+};
+
+}  // namespace shatter::fem
