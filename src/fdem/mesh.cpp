@@ -7,9 +7,10 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <mutex>
 #include <numbers>
 #include <sstream>
+
+#include "io/gmsh_session.hpp"
 
 namespace shatter::fdem {
 
@@ -46,21 +47,6 @@ TriMesh structuredMesh(const Vec2& lo, const Vec2& hi, double size) {
 }
 
 namespace {
-
-// Gmsh keeps one global model: calls are serialised, and the SDK is initialised once.
-std::mutex& gmshMutex() {
-  static std::mutex m;
-  return m;
-}
-
-struct GmshSession {
-  GmshSession() {
-    gmsh::initialize();
-    gmsh::option::setNumber("General.Terminal", 0);
-    gmsh::option::setNumber("General.Verbosity", 1);
-  }
-  ~GmshSession() { gmsh::finalize(); }
-};
 
 // Triangles of the current Gmsh model, node tags mapped to indices.
 TriMesh collectTriangles(double scale) {
@@ -116,8 +102,7 @@ int circleLoop(double cx, double cy, double r, double size) {
 }  // namespace
 
 TriMesh gmshMesh(const ShapeSpec& shape, double size) {
-  std::lock_guard<std::mutex> lock(gmshMutex());
-  GmshSession session;
+  GmshLock session;
   gmsh::model::add("body");
   std::vector<int> loops;
   if (const auto* b = std::get_if<BoxSpec>(&shape)) {
@@ -155,8 +140,7 @@ TriMesh readMsh(const std::string& path, double scale, const SourceLocation& whe
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError("mesh file '" + path + "' does not exist or is not a file", where);
-  std::lock_guard<std::mutex> lock(gmshMutex());
-  GmshSession session;
+  GmshLock session;
   TriMesh m;
   try {
     gmsh::open(path);

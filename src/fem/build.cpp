@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "fem/build.hpp"
 
+#include <type_traits>
+#include <utility>
+
+#include "fem/gmsh_mesh.hpp"
+
 namespace shatter::fem {
 
 namespace {
@@ -19,7 +24,32 @@ FeMesh<Dim> meshBody(const Config& cfg, const BodyConfig& b) {
   if (mat.shearModulus() <= 0)
     throw InputError(what + ": an FEM body needs a solid with a shear modulus", b.where);
   FeMesh<Dim> mesh;
-  if (const auto* box = std::get_if<BoxSpec>(&b.shape)) {
+  if (b.mesh.kind == fdem::MeshKind::File) {
+    mesh = readFemMsh<Dim>(b.mesh.file, b.mesh.scale, b.where);
+  } else if (b.mesh.kind == fdem::MeshKind::Unstructured) {
+    if constexpr (Dim == 3) {
+      // The material side of each plane: the side of the shape's centre (above when on it, as
+      // for the structured meshes' majority).
+      const auto [lo, hi] = std::visit(
+          [](const auto& s) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(s)>, BoxSpec>) {
+              return std::pair<Vec3, Vec3>(s.lo, s.hi);
+            } else if constexpr (std::is_same_v<std::decay_t<decltype(s)>, SphereSpec>) {
+              return std::pair<Vec3, Vec3>(s.center.array() - s.radius,
+                                           s.center.array() + s.radius);
+            } else {
+              const Vec3 end = s.base + s.length * s.axis.normalized();
+              return std::pair<Vec3, Vec3>(s.base.cwiseMin(end), s.base.cwiseMax(end));
+            }
+          },
+          b.shape);
+      std::vector<ClipPlane> planes;
+      for (const auto& bc : cfg.boundaries)
+        planes.push_back(
+            {bc.axis, bc.position, 0.5 * (lo[bc.axis] + hi[bc.axis]) >= bc.position ? 1 : -1});
+      mesh = tetMesh(b.shape, b.resolution, planes, what, b.where);
+    }
+  } else if (const auto* box = std::get_if<BoxSpec>(&b.shape)) {
     if constexpr (Dim == 3)
       mesh = boxMesh(box->lo, box->hi, b.resolution);
     else
@@ -44,12 +74,15 @@ FeMesh<Dim> meshBody(const Config& cfg, const BodyConfig& b) {
   // Clip to the material side of each plane: the side holding most of the elements.
   for (const auto& bc : cfg.boundaries) {
     std::size_t above = 0;
-    for (const auto& h : mesh.elements) {
-      double c = 0;
-      for (const int a : h) c += mesh.nodes[a][bc.axis];
-      above += c / static_cast<double>(h.size()) > bc.position;
-    }
-    const int side = 2 * above >= mesh.elements.size() ? 1 : -1;
+    auto count = [&](const auto& list) {
+      for (const auto& h : list) {
+        double c = 0;
+        for (const int a : h) c += mesh.nodes[a][bc.axis];
+        above += c / static_cast<double>(h.size()) > bc.position;
+      }
+    };
+    count(mesh.elements), count(mesh.tets);
+    const int side = 2 * above >= mesh.size() ? 1 : -1;
     clipMesh<Dim>(mesh, bc.axis, bc.position, side, b.resolution, what, bc.where);
   }
   checkMesh<Dim>(mesh, what, b.where);

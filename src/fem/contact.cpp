@@ -48,14 +48,23 @@ void Solver<Dim>::refreshSurface() {
   std::map<std::array<int, kF>, std::pair<int, std::array<int, kF>>> faces;  // sorted -> count
   for (std::size_t e = 0; e < hex_.size(); ++e) {
     if (eroded_[e]) continue;
-    for (const auto& f : Element<Dim>::kFacet) {
+    auto face = [&](const auto& f, int count) {
       std::array<int, kF> q;
-      for (int j = 0; j < kF; ++j) q[j] = hex_[e][f[j]];
+      q.fill(-1);  // a triangle (a tetrahedron's face) leaves the fourth entry -1
+      for (int j = 0; j < count; ++j) q[j] = hex_[e][f[j]];
       std::array<int, kF> key = q;
       std::sort(key.begin(), key.end());
       auto [it, fresh] = faces.try_emplace(key, 0, q);
       ++it->second.first;
-    }
+    };
+    bool done = false;
+    if constexpr (Dim == 3)
+      if (tet_[e]) {
+        for (const auto& f : tet4::kFaces) face(f, 3);
+        done = true;
+      }
+    if (!done)
+      for (const auto& f : Element<Dim>::kFacet) face(f, kF);
   }
   surfaceTri_.clear();
   std::fill(surfaceNode_.begin(), surfaceNode_.end(), 0);
@@ -64,11 +73,12 @@ void Solver<Dim>::refreshSurface() {
     const auto& q = entry.second;
     if constexpr (Dim == 3) {
       surfaceTri_.push_back({q[0], q[1], q[2]});
-      surfaceTri_.push_back({q[0], q[2], q[3]});
+      if (q[3] >= 0) surfaceTri_.push_back({q[0], q[2], q[3]});
     } else {
       surfaceTri_.push_back({q[0], q[1]});
     }
-    for (const int n : q) surfaceNode_[n] = 1;
+    for (const int n : q)
+      if (n >= 0) surfaceNode_[n] = 1;
   }
   surfaceNodes_.clear();
   for (std::size_t n = 0; n < x_.size(); ++n)

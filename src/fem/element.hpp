@@ -68,4 +68,40 @@ struct Element<2> {
   }
 };
 
+// The four-node tetrahedron (3D, VTK type 10, positive volume (x1 - x0) . ((x2 - x0) x (x3 - x0))
+// / 6): linear shape functions, so B_a = dV/dx_a / V is exact and the strain uniform. With
+// d_k = x_k - x_0: dV/dx_1 = (d_2 x d_3) / 6, dV/dx_2 = (d_3 x d_1) / 6, dV/dx_3 = (d_1 x d_2) / 6,
+// dV/dx_0 = -(their sum). It has no hourglass modes.
+namespace tet4 {
+inline constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};  // outward
+inline double gradients(const Vec3* x, Vec3* B) {
+  const Vec3 d1 = x[1] - x[0], d2 = x[2] - x[0], d3 = x[3] - x[0];
+  B[1] = d2.cross(d3) / 6.0, B[2] = d3.cross(d1) / 6.0, B[3] = d1.cross(d2) / 6.0;
+  B[0] = -(B[1] + B[2] + B[3]);
+  return d1.dot(B[1]);
+}
+// The smallest altitude, 3 V / (largest face area).
+inline double characteristicLength(const Vec3* x, double V) {
+  double a = 0;
+  for (const auto& f : kFaces)
+    a = std::max(a, (x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]).squaredNorm());
+  return 3 * V / (0.5 * std::sqrt(a));
+}
+// The edge of the regular tetrahedron of volume V: the element's length for the material
+// (`h`) and the bulk viscosity.
+inline double edgeLength(double V) {
+  return std::cbrt(6 * std::sqrt(2.0) * V);
+}
+}  // namespace tet4
+
+// The measure and its gradients of element x (a tetrahedron in its first four entries when
+// `tet`).
+template <int Dim>
+double gradientsOf(const Vec<Dim> (&x)[Element<Dim>::kNodes], Vec<Dim> (&B)[Element<Dim>::kNodes],
+                   bool tet) {
+  if constexpr (Dim == 3)
+    if (tet) return tet4::gradients(x, B);
+  return Element<Dim>::gradients(x, B);
+}
+
 }  // namespace shatter::fem

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
+#include "fem/element.hpp"
 #include "fem/hex8.hpp"
 
 namespace shatter::fem {
@@ -171,43 +173,78 @@ template <int Dim>
 void clipMesh(FeMesh<Dim>& mesh, int axis, double position, int side, double size,
               const std::string& what, const SourceLocation& where) {
   const double tol = 1e-6 * size;
-  std::vector<typename decltype(mesh.elements)::value_type> kept;
-  for (const auto& h : mesh.elements) {
-    double c = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const int a : h) {
-      const double d = mesh.nodes[a][axis] - position;
-      c += d, lo = std::min(lo, d), hi = std::max(hi, d);
+  // Keeps the elements of `list` on the material side; refuses one the plane cuts.
+  auto keep = [&](auto& list) {
+    std::remove_reference_t<decltype(list)> kept;
+    for (const auto& h : list) {
+      double c = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const int a : h) {
+        const double d = mesh.nodes[a][axis] - position;
+        c += d, lo = std::min(lo, d), hi = std::max(hi, d);
+      }
+      if (lo < -tol && hi > tol) {
+        std::ostringstream msg;
+        msg << what << ": the plane "
+            << "xyz"[axis] << " = " << position
+            << " m cuts through its elements; an FEM body must end on a symmetry or fixed plane "
+               "along element faces (a box edge on the plane, or a cylinder whose axis lies in "
+               "it)";
+        throw InputError(msg.str(), where);
+      }
+      if (side * c > 0) kept.push_back(h);
     }
-    if (lo < -tol && hi > tol) {
-      std::ostringstream msg;
-      msg << what << ": the plane "
-          << "xyz"[axis] << " = " << position
-          << " m cuts through its elements; an FEM body must end on a symmetry or fixed plane "
-             "along element faces (a box edge on the plane, or a cylinder whose axis lies in it)";
-      throw InputError(msg.str(), where);
-    }
-    if (side * c > 0) kept.push_back(h);
-  }
+    list = std::move(kept);
+  };
+  keep(mesh.elements);
+  keep(mesh.tets);
   std::vector<int> renumber(mesh.nodes.size(), -1);
   std::vector<Vec<Dim>> nodes;
-  for (auto& h : kept)
-    for (int& a : h) {
-      if (renumber[a] < 0) {
-        renumber[a] = static_cast<int>(nodes.size());
-        Vec<Dim> x = mesh.nodes[a];
-        if (std::abs(x[axis] - position) <= tol) x[axis] = position;
-        nodes.push_back(x);
+  auto number = [&](auto& list) {
+    for (auto& h : list)
+      for (int& a : h) {
+        if (renumber[a] < 0) {
+          renumber[a] = static_cast<int>(nodes.size());
+          Vec<Dim> x = mesh.nodes[a];
+          if (std::abs(x[axis] - position) <= tol) x[axis] = position;
+          nodes.push_back(x);
+        }
+        a = renumber[a];
       }
-      a = renumber[a];
-    }
+  };
+  number(mesh.elements);
+  number(mesh.tets);
   mesh.nodes = std::move(nodes);
-  mesh.elements = std::move(kept);
 }
 
 template <int Dim>
 void checkMesh(const FeMesh<Dim>& mesh, const std::string& what, const SourceLocation& where) {
   constexpr int kN = Dim == 3 ? 8 : 4;
-  if (mesh.elements.empty()) throw InputError(what + ": the mesh has no elements", where);
+  if (mesh.size() == 0) throw InputError(what + ": the mesh has no elements", where);
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    const auto& h = mesh.tets[t];
+    const std::size_t e = mesh.elements.size() + t;
+    for (const int a : h)
+      if (a < 0 || static_cast<std::size_t>(a) >= mesh.nodes.size())
+        throw InputError(what + ": element " + std::to_string(e) + " names node " +
+                             std::to_string(a) + ", which does not exist",
+                         where);
+    if constexpr (Dim == 3) {
+      Vec3 x[4], B[4];
+      double longest = 0;
+      for (int k = 0; k < 4; ++k) {
+        x[k] = mesh.nodes[h[k]];
+        for (int j = 0; j < k; ++j) longest = std::max(longest, (x[k] - x[j]).norm());
+      }
+      const double V = tet4::gradients(x, B);
+      if (!(V > 1e-9 * longest * longest * longest)) {
+        const Vec3 c = (x[0] + x[1] + x[2] + x[3]) / 4.0;
+        std::ostringstream msg;
+        msg << what << ": element " << e << " (a tetrahedron) at (" << c.x() << ", " << c.y()
+            << ", " << c.z() << ") m is inverted or degenerate (its volume is " << V << " m^3)";
+        throw InputError(msg.str(), where);
+      }
+    }
+  }
   for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
     const auto& h = mesh.elements[e];
     for (const int a : h)

@@ -21,6 +21,8 @@ template <int Dim>
 struct FeMesh {
   std::vector<Vec<Dim>> nodes;
   std::vector<std::array<int, Dim == 3 ? 8 : 4>> elements;
+  std::vector<std::array<int, 4>> tets;  // 3D: four-node tetrahedra (fem/element.hpp), after them
+  std::size_t size() const { return elements.size() + tets.size(); }
 };
 using HexMesh = FeMesh<3>;
 using QuadMesh = FeMesh<2>;

@@ -55,21 +55,25 @@ void Solver<Dim>::addBody(const FeMesh<Dim>& mesh, int body, int material, const
     m_.push_back(0.0), nodeSize_.push_back(size), nodeBody_.push_back(body);
     constraint_.push_back(0);
   }
-  for (const auto& h : mesh.elements) {
+  auto add = [&](const auto& h, bool tet) {
+    const int N = tet ? 4 : kNodes;
     std::array<int, kNodes> n;
+    n.fill(-1);
     V x[kNodes], B[kNodes];
     double r = 0;
-    for (int k = 0; k < kNodes; ++k) {
+    for (int k = 0; k < N; ++k) {
       n[k] = first + h[k], x[k] = mesh.nodes[h[k]] - mesh.nodes[h[0]];
-      r += mesh.nodes[h[k]][0] / kNodes;
+      r += mesh.nodes[h[k]][0] / N;
     }
-    const double Vol = Element<Dim>::gradients(x, B) * (axisymmetric_ ? r : 1.0);
-    hex_.push_back(n);
+    const double Vol = gradientsOf<Dim>(x, B, tet) * (axisymmetric_ ? r : 1.0);
+    hex_.push_back(n), tet_.push_back(tet);
     material_.push_back(material), body_.push_back(body);
     volume0_.push_back(Vol), mass_.push_back(mat.rho0 * Vol), rho_.push_back(mat.rho0);
     state_.push_back(s0);
-    for (int k = 0; k < kNodes; ++k) m_[n[k]] += mat.rho0 * Vol / kNodes;
-  }
+    for (int k = 0; k < N; ++k) m_[n[k]] += mat.rho0 * Vol / N;
+  };
+  for (const auto& h : mesh.elements) add(h, false);
+  for (const auto& h : mesh.tets) add(h, true);
 }
 
 template <int Dim>
@@ -115,13 +119,13 @@ void Solver<Dim>::finalise(std::int64_t firstId) {
   }
   for (const double h : nodeSize_) maxSize_ = std::max(maxSize_, h);
   offsets_.assign(nn + 1, 0);
-  for (const auto& h : hex_)
-    for (const int a : h) ++offsets_[a + 1];
+  for (std::size_t e = 0; e < ne; ++e)
+    for (int k = 0; k < nodesOf(e); ++k) ++offsets_[hex_[e][k] + 1];
   for (std::size_t n = 0; n < nn; ++n) offsets_[n + 1] += offsets_[n];
   entries_.assign(offsets_[nn], 0);
   std::vector<std::int32_t> fill(offsets_.begin(), offsets_.end() - 1);
   for (std::size_t e = 0; e < ne; ++e)  // elements in order: a fixed gather order
-    for (int k = 0; k < kNodes; ++k)
+    for (int k = 0; k < nodesOf(e); ++k)
       entries_[fill[hex_[e][k]]++] = static_cast<std::int32_t>(kNodes * e + k);
   // The contact spring of a node: contact_penalty E h in 3D. In 2D E times the node's share of
   // a face per unit depth, 2 m / (rho_0 h^2): 1 on a face of plane-strain elements (per metre),
@@ -211,11 +215,13 @@ void Solver<Dim>::elementForces(double time, double dt) {
   for (std::int64_t e = 0; e < ne; ++e) {
     if (eroded_[e]) continue;  // its forces stay zero, its step infinite
     const auto& n = hex_[e];
+    const int N = nodesOf(e);
+    const bool tet = N != kNodes;
     const Material& mat = materials_[material_[e]];
     PointState& s = state_[e];
     V x[kNodes], xm[kNodes], v[kNodes], B[kNodes], Bm[kNodes];
     const V origin = x_[n[0]];
-    for (int k = 0; k < kNodes; ++k) {
+    for (int k = 0; k < N; ++k) {
       v[k] = v_[n[k]];
       x[k] = x_[n[k]] - origin;
       xm[k] = x[k] - 0.5 * dt * (v[k] - v[0]);
@@ -223,10 +229,10 @@ void Solver<Dim>::elementForces(double time, double dt) {
     // A: the gradients' measure (3D the volume, 2D the area); Vol: the element's volume (2D per
     // metre, or per radian r A in an axisymmetric run); r, rMid: its mean radius now and at
     // mid-step (axisymmetric).
-    const double A = Element<Dim>::gradients(x, B);
-    const double Am = dt > 0 ? Element<Dim>::gradients(xm, Bm) : A;
+    const double A = gradientsOf<Dim>(x, B, tet);
+    const double Am = dt > 0 ? gradientsOf<Dim>(xm, Bm, tet) : A;
     if (dt <= 0)
-      for (int k = 0; k < kNodes; ++k) Bm[k] = B[k];
+      for (int k = 0; k < N; ++k) Bm[k] = B[k];
     double r = 1, rMid = 1, vr = 0;
     if (axi) {
       r = 0, rMid = 0;
@@ -245,12 +251,12 @@ void Solver<Dim>::elementForces(double time, double dt) {
     double l;
     if constexpr (Dim == 3) {
       Mat3 L = Mat3::Zero();
-      for (int k = 0; k < 8; ++k) L.noalias() += v[k] * Bm[k].transpose();
+      for (int k = 0; k < N; ++k) L.noalias() += v[k] * Bm[k].transpose();
       L /= Vm;
       kin.D = 0.5 * (L + L.transpose());
       kin.W = 0.5 * (L - L.transpose());
       kin.dF = Mat3::Identity() + dt * L;
-      l = std::cbrt(Vol);
+      l = tet ? tet4::edgeLength(Vol) : std::cbrt(Vol);
     } else {
       Mat<2> L = Mat<2>::Zero();
       for (int k = 0; k < 4; ++k) L.noalias() += v[k] * Bm[k].transpose();
@@ -288,7 +294,11 @@ void Solver<Dim>::elementForces(double time, double dt) {
     damage_[e] = s.damage;
 
     // Stable step of the element.
-    const double le = Element<Dim>::characteristicLength(x, A);
+    double le;
+    if constexpr (Dim == 3)
+      le = tet ? tet4::characteristicLength(x, A) : Element<Dim>::characteristicLength(x, A);
+    else
+      le = Element<Dim>::characteristicLength(x, A);
     const double Qv = trD < 0 ? cl * c + cq * le * std::abs(trD) : 0.0;
     dtElement_[e] = le / (Qv + std::sqrt(Qv * Qv + c * c));
 
@@ -300,10 +310,10 @@ void Solver<Dim>::elementForces(double time, double dt) {
     if (!erode && crit.principalStrain < ErosionCriteria::kNever) {
       V X[kNodes], B0[kNodes];
       double r0 = 0;
-      for (int k = 0; k < kNodes; ++k) X[k] = x0_[n[k]] - x0_[n[0]], r0 += x0_[n[k]][0] / kNodes;
-      const double A0 = Element<Dim>::gradients(X, B0);
+      for (int k = 0; k < N; ++k) X[k] = x0_[n[k]] - x0_[n[0]], r0 += x0_[n[k]][0] / N;
+      const double A0 = gradientsOf<Dim>(X, B0, tet);
       Mat<Dim> Fd = Mat<Dim>::Zero();
-      for (int k = 0; k < kNodes; ++k) Fd.noalias() += x[k] * B0[k].transpose();
+      for (int k = 0; k < N; ++k) Fd.noalias() += x[k] * B0[k].transpose();
       Mat3 F;
       if constexpr (Dim == 3) {
         F = Fd / volume0_[e];
@@ -325,7 +335,7 @@ void Solver<Dim>::elementForces(double time, double dt) {
     }
     auto& f = force_[e];
     if constexpr (Dim == 3) {
-      for (int k = 0; k < 8; ++k) f[k] = -(sigma * B[k]);
+      for (int k = 0; k < N; ++k) f[k] = -(sigma * B[k]);
     } else {
       const Mat<2> s2 = sigma.topLeftCorner<2, 2>();
       for (int k = 0; k < 4; ++k) f[k] = -r * (s2 * B[k]);
@@ -333,8 +343,8 @@ void Solver<Dim>::elementForces(double time, double dt) {
         for (int k = 0; k < 4; ++k) f[k][0] -= 0.25 * A * sigma(2, 2);
     }
 
-    // Hourglass control.
-    if (kappa > 0) {
+    // Hourglass control (a tetrahedron has no hourglass modes).
+    if (kappa > 0 && !tet) {
       double hgWork = 0, gammaMax = 0;
       V hg[kNodes];
       for (int k = 0; k < kNodes; ++k) hg[k].setZero();
@@ -432,7 +442,7 @@ void Solver<Dim>::checkState(double time) const {
   for (std::size_t e = 0; e < hex_.size(); ++e)
     if (bad_[e]) {
       V c = V::Zero();
-      for (const int a : hex_[e]) c += x_[a] / double(kNodes);
+      for (int k = 0; k < nodesOf(e); ++k) c += x_[hex_[e][k]] / double(nodesOf(e));
       std::ostringstream msg;
       msg << "body '" << bodyNames_[body_[e]] << "', element " << e << " at (" << c[0];
       for (int d = 1; d < Dim; ++d) msg << ", " << c[d];
@@ -468,12 +478,14 @@ double Solver<Dim>::stableStep() const {
     for (std::int64_t e = 0; e < ne; ++e) {
       if (eroded_[e]) continue;
       double spring = 0;
-      for (const int a : hex_[e])
+      for (int k = 0; k < nodesOf(e); ++k) {
+        const int a = hex_[e][k];
         spring = std::max(spring,
                           (std::max(bodies * contactStiffness_[a] * contactSoftening_[nodeBody_[a]],
                                     contactRow_[a]) +
                            (walls ? wallRow_[a] : 0.0)) /
                               m_[a]);
+      }
       const double w = 2 / dtElement_[e];
       dt = std::min(dt, 2 / std::sqrt(w * w + spring));
     }
@@ -485,11 +497,12 @@ template <int Dim>
 double Solver<Dim>::volume(std::size_t e) const {
   V x[kNodes], B[kNodes];
   double r = 0;
-  for (int k = 0; k < kNodes; ++k) {
+  const int N = nodesOf(e);
+  for (int k = 0; k < N; ++k) {
     x[k] = x_[hex_[e][k]] - x_[hex_[e][0]];
-    r += x_[hex_[e][k]][0] / kNodes;
+    r += x_[hex_[e][k]][0] / N;
   }
-  return Element<Dim>::gradients(x, B) * (axisymmetric_ ? r : 1.0);
+  return gradientsOf<Dim>(x, B, N != kNodes) * (axisymmetric_ ? r : 1.0);
 }
 
 template <int Dim>
@@ -510,10 +523,10 @@ CellView Solver<Dim>::cells() const {
   CellView c;
   c.connectivity.reserve(kNodes * hex_.size());
   c.offsets.reserve(hex_.size()), c.types.reserve(hex_.size());
-  for (const auto& h : hex_) {
-    for (const int a : h) c.connectivity.push_back(a);
+  for (std::size_t e = 0; e < hex_.size(); ++e) {
+    for (int k = 0; k < nodesOf(e); ++k) c.connectivity.push_back(hex_[e][k]);
     c.offsets.push_back(static_cast<std::int64_t>(c.connectivity.size()));
-    c.types.push_back(Element<Dim>::kVtkType);
+    c.types.push_back(nodesOf(e) == kNodes ? Element<Dim>::kVtkType : 10);
   }
   return c;
 }
@@ -696,8 +709,8 @@ std::size_t Solver<Dim>::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(x_) + bytes(v_) + bytes(a_) + bytes(m_) + bytes(nodeSize_) + bytes(nodeBody_) +
          bytes(constraint_) + bytes(id_) + bytes(nodeRho_) + bytes(nodeDamage_) + bytes(hex_) +
-         bytes(material_) + bytes(body_) + bytes(volume0_) + bytes(mass_) + bytes(rho_) +
-         bytes(dtElement_) + bytes(hourglassWork_) + bytes(state_) + bytes(force_) +
+         bytes(tet_) + bytes(material_) + bytes(body_) + bytes(volume0_) + bytes(mass_) +
+         bytes(rho_) + bytes(dtElement_) + bytes(hourglassWork_) + bytes(state_) + bytes(force_) +
          bytes(hourglassQ_) + bytes(bad_) + bytes(damage_) + bytes(eroded_) + bytes(erodedEnergy_) +
          bytes(x0_) + bytes(offsets_) + bytes(entries_) + bytes(fWall_) + bytes(fWallOld_) +
          bytes(wallRow_);

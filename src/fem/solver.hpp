@@ -174,7 +174,9 @@ class Solver final : public BodySolver<Dim> {
   std::vector<double> nodeRho_, nodeDamage_;  // published for gauges
 
   // Elements.
-  std::vector<std::array<int, kNodes>> hex_;
+  std::vector<std::array<int, kNodes>> hex_;  // a tetrahedron: its four nodes, then -1
+  std::vector<std::uint8_t> tet_;             // 3D: 1 for a four-node tetrahedron
+  int nodesOf(std::size_t e) const { return Dim == 3 && tet_[e] ? 4 : kNodes; }
   std::vector<std::int32_t> material_, body_;
   std::vector<double> volume0_, mass_, rho_, dtElement_, hourglassWork_, damage_;
   std::vector<PointState> state_;

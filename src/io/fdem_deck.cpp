@@ -24,17 +24,22 @@ void readFdemOptions(const YamlReader& r, const YAML::Node& n, fdem::Options& o)
 }
 
 void readFdemBody(const YamlReader& r, const YAML::Node& n, BodyConfig& b) {
+  const bool fem = b.solver == "fem";
   if (b.solver != "fdem") {
-    for (const char* key : {"mesh", "cracks"})
-      if (n[key]) r.fail(n[key], std::string(key) + " applies to a body with solver: fdem");
-    return;
+    if (n["cracks"]) r.fail(n["cracks"], "cracks applies to a body with solver: fdem");
+    if (!fem && n["mesh"]) r.fail(n["mesh"], "mesh applies to a body with solver: fdem or fem");
+    if (!fem) return;
+    // An FEM body is meshed structured (hexahedra, quadrilaterals in 2D) unless it asks for
+    // tetrahedra (unstructured) or a file.
+    b.mesh.kind = fdem::MeshKind::Structured;
   }
   if (const YAML::Node m = n["mesh"]) {
     r.allowKeys(m, {"type", "file", "scale"}, "mesh");
-    const std::string type = m["type"] ? r.text(m["type"], "mesh type") : "unstructured";
+    const std::string type =
+        m["type"] ? r.text(m["type"], "mesh type") : (fem ? "structured" : "unstructured");
     if (type == "structured") {
       b.mesh.kind = fdem::MeshKind::Structured;
-      if (!std::holds_alternative<BoxSpec>(b.shape))
+      if (!fem && !std::holds_alternative<BoxSpec>(b.shape))
         r.fail(m["type"], "a structured mesh needs a box");
     } else if (type == "unstructured") {
       b.mesh.kind = fdem::MeshKind::Unstructured;
@@ -48,9 +53,12 @@ void readFdemBody(const YamlReader& r, const YAML::Node& n, BodyConfig& b) {
       if (!std::filesystem::is_regular_file(p, ec))
         r.fail(f, "mesh file '" + b.mesh.file + "' does not exist or is not a file");
       b.mesh.scale = r.quantity(m, "scale", dim::length, Range::positive(), 1.0);
-      // Read and checked now, so that `check` refuses a bad file with the deck's position.
-      fdem::TriMesh mesh = fdem::readMsh(b.mesh.file, b.mesh.scale, r.where(f));
-      fdem::checkMesh(mesh, true, "mesh file '" + b.mesh.file + "'", r.where(f));
+      // Read and checked now, so that `check` refuses a bad file with the deck's position (an
+      // FEM body's file is read with its mesh, after the deck).
+      if (!fem) {
+        fdem::TriMesh mesh = fdem::readMsh(b.mesh.file, b.mesh.scale, r.where(f));
+        fdem::checkMesh(mesh, true, "mesh file '" + b.mesh.file + "'", r.where(f));
+      }
     } else {
       r.fail(m["type"], "unknown mesh type '" + type + "' (known: structured, unstructured, file)");
     }

@@ -578,7 +578,8 @@ TEST(Fem, StonewallPushesABlockBackWithItsMomentumAndEnergy) {
 // stable step; that form then takes 13 % of the energy at this coarse mesh (6 elements per
 // radius), the stiffness form 0.3 %.
 TEST(Fem, SphereBouncesOffAStonewall) {
-  const auto bounce = [](const char* hourglass) {
+  // `mesh`: structured (hexahedra) or unstructured (Gmsh's tetrahedra, no hourglass modes).
+  const auto bounce = [](const char* hourglass, const char* mesh = "structured") {
     Config cfg = test::deckFromText(std::string(R"(
 problem: fem-sphere-on-wall
 dimension: 3
@@ -586,6 +587,7 @@ end_time: 20 us
 bodies:
   ball:
     solver: fem
+    mesh: {type: )") + mesh + R"(}
     material: {density: 7850 kg/m^3, elastic: {young_modulus: 200 GPa, poisson_ratio: 0.29}, eos: {type: linear}, strength: {type: elastic}}
     resolution: 0.5 mm
     sphere: {center: [0, 0, 3.05 mm], radius: 3 mm}
@@ -594,7 +596,7 @@ boundaries:
   - {type: symmetry, plane: x = 0}
   - {type: symmetry, plane: y = 0}
   - {type: stonewall, plane: z = 0, name: anvil}
-fem: {contact_penalty: 0.1, hourglass: )") +
+fem: {contact_penalty: 0.1, hourglass: )" +
                                     hourglass + "}\n");
     auto fem = fem::buildSolver<3>(cfg, {0}, 0);
     fem->initialise();
@@ -605,12 +607,13 @@ fem: {contact_penalty: 0.1, hourglass: )") +
       worst = std::max(worst, std::abs(fem->energy().total() / e0.total() - 1));
     }
     const EnergyTerms e1 = fem->energy();
-    const double mass = 7850 * M_PI / 3 * std::pow(3e-3, 3);  // a quarter of the ball
+    double mass = 0;  // a quarter of the ball (of the faceted ball for tetrahedra)
+    for (std::size_t n = 0; n < fem->nodeCount(); ++n) mass += fem->points().m(n);
     const double vz = e1.momentum.z() / mass;
     std::printf(
-        "FEM sphere on a stonewall, %s hourglass control: %zu elements, rebound %.2f m/s of 20, "
-        "worst energy error %.1e, hourglass energy %.2f %%\n",
-        hourglass, fem->elementCount(), vz, worst, 100 * e1.hourglass / e0.total());
+        "FEM sphere on a stonewall, %s mesh, %s hourglass control: %zu elements, rebound %.2f "
+        "m/s of 20, worst energy error %.1e, hourglass energy %.2f %%\n",
+        mesh, hourglass, fem->elementCount(), vz, worst, 100 * e1.hourglass / e0.total());
     EXPECT_GT(vz, 0.8 * 20);  // bounced back, most of its energy in the rebound
     EXPECT_LE(vz, 20 * (1 + 1e-6));
     EXPECT_LT(worst, 0.01);
@@ -618,6 +621,7 @@ fem: {contact_penalty: 0.1, hourglass: )") +
   };
   bounce("viscous");
   EXPECT_LT(bounce("stiffness"), 0.01);
+  EXPECT_EQ(bounce("viscous", "unstructured"), 0.0);
 }
 
 // A block at 5 m/s along and 10 m/s onto a stonewall with Coulomb friction 0.1, in both

@@ -204,6 +204,30 @@ TEST(Fem2d, LongitudinalWaveSpeedWithinOnePercent) {
   EXPECT_NEAR(c / exact, 1.0, 0.01);
 }
 
+// A thin steel rod (radius 2 mm, 8 elements across) moving at -10 m/s along its axis onto a
+// stonewall, axisymmetric: far from the wall the front travels at the bar speed
+// c0 = sqrt(E / rho) (Kolsky 1963, eq. 3.3: the hoop and radial stresses relax over a few radii),
+// not at the plane-strain bar speed c0 / sqrt(1 - nu^2) (4.8 % faster) nor at the longitudinal
+// speed of uniaxial strain (16 % faster). The half-amplitude point of the dispersed front,
+// timed between 40 and 120 mm from the wall, is within 1 % of c0.
+TEST(Fem2d, AxisymmetricThinRodCarriesTheBarSpeed) {
+  const double R = 2e-3, length = 0.17, size = 0.25e-3, v0 = 10, E = 200e9, rho = 7850;
+  Options o;
+  o.axisymmetric = true;
+  Solver<2> s(o, {elastic(rho, E, 0.3)}, {"rod"});
+  s.addBody(rectangleMesh(Vec2(0, 0), Vec2(R, length), size), 0, 0, Vec2(0, -v0), 0, size);
+  s.addPlane(0, 0.0, false);
+  s.addWall(1, 0.0, 0.0, 1, "anvil");
+  s.finalise(0);
+  s.initialise();
+  const double c0 = std::sqrt(E / rho);
+  const double probes[2] = {0.04, 0.12};
+  const double c = test::frontSpeed(s, probes, 0.1 * size, v0, 0.15 / c0, 1);
+  std::printf("axisymmetric thin rod: front %.1f m/s, c0 = sqrt(E / rho) = %.1f m/s (%+.2f %%)\n",
+              c, c0, 100 * (c / c0 - 1));
+  EXPECT_NEAR(c / c0, 1.0, 0.01);
+}
+
 // Two elastic aluminium blocks (plane strain) meet head on at 2 x 20 m/s through the
 // node-to-segment contact and rebound: momentum to round-off, energy within 1 % at
 // contact_penalty 0.1 (the onset error of a penalty contact, as in 3D); the same in axisymmetric
