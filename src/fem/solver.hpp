@@ -73,6 +73,10 @@
 //   V sigma : D gives the forces f_a = -r sigma_rz-block dA/dx_a - (A / 4) sigma_thth e_r (the
 //   uniform-hydrostatic patch: interior nodes feel no force on any mesh of rectangles), and the
 //   hourglass forces take the factor r. The axis is the deck's roller plane x = 0.
+// - Tetrahedra (3D, fem/element.hpp tet4, stored as elements whose last four nodes are -1):
+//   constant strain, B_a = dV/dx_a exact, no hourglass control, l_e the smallest altitude, the
+//   edge of the regular tetrahedron of volume V as the element length, triangular faces in the
+//   contact surface.
 // - Contact in 2D: node to segment, the segments the exposed edges of live elements, with the
 //   same rules as the triangles in 3D.
 // - Parallel: the element loop writes only its own entries, nodes gather their elements' forces

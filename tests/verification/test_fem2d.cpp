@@ -119,16 +119,9 @@ TEST(Fem2d, PlaneStrainPatchTestIsExactOnADistortedMesh) {
     s.initialise();
     Mat<2> L;
     L << 30, 12, -20, 8;  // 1/s
-    for (std::size_t n = 0; n < s.nodeCount(); ++n) s.velocities()[n] = L * s.positions()[n];
-    const double dt = 1e-7;
-    s.drift(dt);
-    s.evaluate(dt, dt);
-    const Mat3 sigma0 = s.state(0).sigma();
-    const double scale = sigma0.cwiseAbs().maxCoeff();
-    ASSERT_GT(scale, 1e3);
-    EXPECT_GT(std::abs(sigma0(2, 2)), 1e-3 * scale);  // plane strain: sigma_zz = nu (sxx + syy)
-    for (std::size_t e = 0; e < s.elementCount(); ++e)
-      EXPECT_LT((s.state(e).sigma() - sigma0).cwiseAbs().maxCoeff(), 1e-9 * scale) << e;
+    const Mat3 sigma0 = test::expectUniformStress(s, [&](const Vec2& x) { return Vec2(L * x); });
+    // Plane strain: sigma_zz = nu (sigma_xx + sigma_yy).
+    EXPECT_GT(std::abs(sigma0(2, 2)), 1e-3 * sigma0.cwiseAbs().maxCoeff());
     double boundary = 0, inner = 0;
     for (std::size_t n = 0; n < s.nodeCount(); ++n) {
       double& worst = interior(mesh.nodes[n], 0) ? inner : boundary;
@@ -154,17 +147,9 @@ TEST(Fem2d, AxisymmetricPatchTestIsExact) {
     s.addBody(mesh, 0, 0, Vec2::Zero(), 0, 1e-3);
     s.finalise(0);
     s.initialise();
-    for (std::size_t n = 0; n < s.nodeCount(); ++n)
-      s.velocities()[n] = Vec2(40 * s.positions()[n].x(), -25 * s.positions()[n].y());
-    const double dt = 1e-7;
-    s.drift(dt);
-    s.evaluate(dt, dt);
-    const Mat3 sigma0 = s.state(0).sigma();
-    const double scale = sigma0.cwiseAbs().maxCoeff();
-    EXPECT_GT(scale, 1e3);
-    EXPECT_NEAR(sigma0(0, 0), sigma0(2, 2), 1e-9 * scale);
-    for (std::size_t e = 0; e < s.elementCount(); ++e)
-      EXPECT_LT((s.state(e).sigma() - sigma0).cwiseAbs().maxCoeff(), 1e-9 * scale) << e;
+    const Mat3 sigma0 =
+        test::expectUniformStress(s, [](const Vec2& x) { return Vec2(40 * x.x(), -25 * x.y()); });
+    EXPECT_NEAR(sigma0(0, 0), sigma0(2, 2), 1e-9 * sigma0.cwiseAbs().maxCoeff());
     inner = boundary = 0;
     for (std::size_t n = 0; n < s.nodeCount(); ++n) {
       double& worst = interior(mesh.nodes[n], lo) ? inner : boundary;

@@ -96,15 +96,7 @@ TEST(FemTet, PatchTestIsExact) {
   s.initialise();
   Mat3 L;
   L << 30, 12, -5, -20, 8, 3, 4, -7, 15;  // 1/s
-  for (std::size_t n = 0; n < s.nodeCount(); ++n) s.velocities()[n] = L * s.positions()[n];
-  const double dt = 1e-7;
-  s.drift(dt);
-  s.evaluate(dt, dt);
-  const Mat3 sigma0 = s.state(0).sigma();
-  const double scale = sigma0.cwiseAbs().maxCoeff();
-  ASSERT_GT(scale, 1e3);
-  for (std::size_t e = 0; e < s.elementCount(); ++e)
-    EXPECT_LT((s.state(e).sigma() - sigma0).cwiseAbs().maxCoeff(), 1e-9 * scale) << e;
+  test::expectUniformStress(s, [&](const Vec3& x) { return Vec3(L * x); });
   double boundary = 0, inner = 0;
   std::size_t interior = 0;
   for (std::size_t n = 0; n < s.nodeCount(); ++n) {
