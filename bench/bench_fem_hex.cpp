@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-// Whole-problem benchmark of the FEM solver: a copper block (hex8, Johnson-Cook strength and
-// fracture, viscous hourglass control) driven at 190 m/s onto a fixed plane, so that the
-// elements near the plane flow plastically, for 100 steps after 20 of warm-up, on 1 and 2
-// threads. Prints element-steps/s (per thread), seconds per step by phase and bytes per element;
-// the last lines are one JSON object per thread count.
-//   build/bench_fem_hex [elements, default 100000]
+// Whole-problem benchmark of the FEM solver: a copper block (Johnson-Cook strength and fracture,
+// viscous hourglass control) driven at 190 m/s onto a fixed plane, so that the elements near the
+// plane flow plastically, for 100 steps after 20 of warm-up, on 1 and 2 threads. The block is
+// meshed with hexahedra (`hex8`, default), Gmsh's tetrahedra (`tet4`), or is a cylinder of
+// axisymmetric quadrilaterals (`quad4-axisymmetric`, the same element count). Prints
+// element-steps/s (per thread), seconds per step by phase and bytes per element; the last lines
+// are one JSON object per thread count.
+//   build/bench_fem_hex [elements, default 100000] [hex8 | tet4 | quad4-axisymmetric]
 #include <omp.h>
 
 #include <chrono>
@@ -21,17 +23,28 @@ using namespace shatter;
 
 namespace {
 
-Config blockDeck(int n) {
-  // n x n x 2n elements of 0.5 mm.
-  const std::string w = std::to_string(0.5 * n) + " mm", l = std::to_string(1.0 * n) + " mm";
-  const std::string text =
-      "problem: bench-fem\ndimension: 3\nend_time: 1 ms\n"
-      "bodies:\n"
-      "  block: {solver: fem, material: copper-ofhc-johnson-cook, resolution: 0.5 mm,"
-      " box: {min: [0, 0, 0], max: [" +
-      w + ", " + w + ", " + l +
-      "]}, velocity: [0, 0, -190 m/s]}\n"
-      "boundaries:\n  - {type: fixed, plane: z = 0}\n";
+Config blockDeck(double elements, const std::string& kind) {
+  std::string text = "problem: bench-fem\nend_time: 1 ms\nbodies:\n";
+  if (kind == "quad4-axisymmetric") {
+    // n x 2n quadrilaterals of 0.5 mm in the meridian plane.
+    const int n = std::max(2, static_cast<int>(std::lround(std::sqrt(elements / 2))));
+    text +=
+        "  block: {solver: fem, material: copper-ofhc-johnson-cook, resolution: 0.5 mm,"
+        " box: {min: [0, 0], max: [" +
+        std::to_string(0.5 * n) + " mm, " + std::to_string(1.0 * n) +
+        " mm]}, velocity: [0, -190 m/s]}\n"
+        "boundaries:\n  - {type: fixed, plane: y = 0}\ndimension: axisymmetric\n";
+  } else {
+    // n x n x 2n cubes of 0.5 mm (about 5.5 Gmsh tetrahedra per cube: fewer cubes for tet4).
+    const double cubes = kind == "tet4" ? elements / 5.5 : elements;
+    const int n = std::max(2, static_cast<int>(std::lround(std::cbrt(cubes / 2))));
+    const std::string w = std::to_string(0.5 * n) + " mm", l = std::to_string(1.0 * n) + " mm";
+    text += "  block: {solver: fem, material: copper-ofhc-johnson-cook, resolution: 0.5 mm," +
+            std::string(kind == "tet4" ? " mesh: {type: unstructured}," : "") +
+            " box: {min: [0, 0, 0], max: [" + w + ", " + w + ", " + l +
+            "]}, velocity: [0, 0, -190 m/s]}\n"
+            "boundaries:\n  - {type: fixed, plane: z = 0}\ndimension: 3\n";
+  }
   const std::string path = "/tmp/shatter_bench_fem.yaml";
   std::FILE* f = std::fopen(path.c_str(), "w");
   std::fputs(text.c_str(), f);
@@ -46,9 +59,10 @@ struct Result {
   PhaseSeconds phases;
 };
 
+template <int Dim>
 Result run(const Config& cfg, int threads, int steps) {
   omp_set_num_threads(threads);
-  auto solver = fem::buildSolver<3>(cfg, {0}, 0);
+  auto solver = fem::buildSolver<Dim>(cfg, {0}, 0);
   solver->initialise();
   double t = 0;
   auto step = [&] {
@@ -81,14 +95,18 @@ Result run(const Config& cfg, int threads, int steps) {
 
 int main(int argc, char** argv) {
   const double elements = argc > 1 ? std::atof(argv[1]) : 100000;
-  const int n = std::max(2, static_cast<int>(std::lround(std::cbrt(elements / 2))));
-  const Config cfg = blockDeck(n);
+  const std::string kind = argc > 2 ? argv[2] : "hex8";
+  if (kind != "hex8" && kind != "tet4" && kind != "quad4-axisymmetric") {
+    std::fprintf(stderr, "element kind must be hex8, tet4 or quad4-axisymmetric\n");
+    return 2;
+  }
+  const Config cfg = blockDeck(elements, kind);
   std::vector<Result> results;
   for (int threads : {1, 2}) {
-    const Result r = run(cfg, threads, 100);
+    const Result r = cfg.dimension == 3 ? run<3>(cfg, threads, 100) : run<2>(cfg, threads, 100);
     results.push_back(r);
-    std::printf("%zu hex8 elements, %d thread(s): %.3g element-steps/s (%.3g per thread)\n",
-                r.elements, r.threads, r.rate, r.rate / r.threads);
+    std::printf("%zu %s elements, %d thread(s): %.3g element-steps/s (%.3g per thread)\n",
+                r.elements, kind.c_str(), r.threads, r.rate, r.rate / r.threads);
     std::printf("  dt %.3g s; s/step:", r.dt);
     for (const auto& [name, s] : r.phases) std::printf("  %s %.5f", name.c_str(), s);
     std::printf(";  %.0f bytes/element\n", r.bytesPerElement);
@@ -96,8 +114,9 @@ int main(int argc, char** argv) {
   std::printf("speed-up 2 threads / 1 thread: %.2f\n", results[1].rate / results[0].rate);
   for (const auto& r : results)
     std::printf(
-        "{\"elements\": %zu, \"threads\": %d, \"element_steps_per_s\": %.6g, "
-        "\"element_steps_per_s_per_thread\": %.6g, \"dt_s\": %.4g, \"bytes_per_element\": %.0f}\n",
-        r.elements, r.threads, r.rate, r.rate / r.threads, r.dt, r.bytesPerElement);
+        "{\"element\": \"%s\", \"elements\": %zu, \"threads\": %d, \"element_steps_per_s\": "
+        "%.6g, \"element_steps_per_s_per_thread\": %.6g, \"dt_s\": %.4g, \"bytes_per_element\": "
+        "%.0f}\n",
+        kind.c_str(), r.elements, r.threads, r.rate, r.rate / r.threads, r.dt, r.bytesPerElement);
   return 0;
 }
