@@ -4,6 +4,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "fdem/mesh.hpp"
 #include "fem/gmsh_mesh.hpp"
 
 namespace shatter::fem {
@@ -48,6 +49,13 @@ FeMesh<Dim> meshBody(const Config& cfg, const BodyConfig& b) {
         planes.push_back(
             {bc.axis, bc.position, 0.5 * (lo[bc.axis] + hi[bc.axis]) >= bc.position ? 1 : -1});
       mesh = tetMesh(b.shape, b.resolution, planes, what, b.where);
+    } else {
+      // Gmsh's triangles (the FDEM mesher: Frontal-Delaunay) of the 2D shape; planes through
+      // it must run along element edges, so in 2D they may only bound it.
+      fdem::TriMesh tri = fdem::gmshMesh(b.shape, b.resolution);
+      fdem::checkMesh(tri, false, what, b.where);  // counter-clockwise
+      mesh.nodes = tri.nodes;
+      for (const auto& t : tri.triangles) mesh.simplices.push_back(t);
     }
   } else if (const auto* box = std::get_if<BoxSpec>(&b.shape)) {
     if constexpr (Dim == 3)
@@ -81,7 +89,7 @@ FeMesh<Dim> meshBody(const Config& cfg, const BodyConfig& b) {
         above += c / static_cast<double>(h.size()) > bc.position;
       }
     };
-    count(mesh.elements), count(mesh.tets);
+    count(mesh.elements), count(mesh.simplices);
     const int side = 2 * above >= mesh.size() ? 1 : -1;
     clipMesh<Dim>(mesh, bc.axis, bc.position, side, b.resolution, what, bc.where);
   }

@@ -57,14 +57,13 @@ void Solver<Dim>::refreshSurface() {
       auto [it, fresh] = faces.try_emplace(key, 0, q);
       ++it->second.first;
     };
-    bool done = false;
-    if constexpr (Dim == 3)
-      if (tet_[e]) {
-        for (const auto& f : tet4::kFaces) face(f, 3);
-        done = true;
-      }
-    if (!done)
+    if (!simplex_[e]) {
       for (const auto& f : Element<Dim>::kFacet) face(f, kF);
+    } else if constexpr (Dim == 3) {
+      for (const auto& f : tet4::kFaces) face(f, 3);
+    } else {
+      for (const auto& f : tri3::kEdges) face(f, 2);
+    }
   }
   surfaceTri_.clear();
   std::fill(surfaceNode_.begin(), surfaceNode_.end(), 0);

@@ -94,13 +94,39 @@ inline double edgeLength(double V) {
 }
 }  // namespace tet4
 
-// The measure and its gradients of element x (a tetrahedron in its first four entries when
-// `tet`).
+// The three-node triangle (2D, VTK type 5, counter-clockwise): constant strain, its area
+// A = (1/2) sum_a x_a x x_(a+1) with dA/dx_a = (1/2) perp(x_(a+1) - x_(a-1)), perp(a, b) = (b, -a).
+// No hourglass modes.
+namespace tri3 {
+inline constexpr int kEdges[3][2] = {{0, 1}, {1, 2}, {2, 0}};  // outward normal perp(b - a)
+inline double gradients(const Vec2* x, Vec2* B) {
+  for (int a = 0; a < 3; ++a) B[a] = 0.5 * Element<2>::perp(x[(a + 1) % 3] - x[(a + 2) % 3]);
+  const Vec2 d1 = x[1] - x[0], d2 = x[2] - x[0];
+  return 0.5 * (d1.x() * d2.y() - d1.y() * d2.x());
+}
+// The smallest altitude, 2 A / (longest side).
+inline double characteristicLength(const Vec2* x, double A) {
+  double s = 0;
+  for (const auto& e : kEdges) s = std::max(s, (x[e[1]] - x[e[0]]).squaredNorm());
+  return 2 * A / std::sqrt(s);
+}
+// The edge of the equilateral triangle of area A.
+inline double edgeLength(double A) {
+  return std::sqrt(4 * A / std::sqrt(3.0));
+}
+}  // namespace tri3
+
+// The measure and its gradients of element x (a simplex, tetrahedron or triangle, in its first
+// Dim + 1 entries when `simplex`).
 template <int Dim>
 double gradientsOf(const Vec<Dim> (&x)[Element<Dim>::kNodes], Vec<Dim> (&B)[Element<Dim>::kNodes],
-                   bool tet) {
-  if constexpr (Dim == 3)
-    if (tet) return tet4::gradients(x, B);
+                   bool simplex) {
+  if (simplex) {
+    if constexpr (Dim == 3)
+      return tet4::gradients(x, B);
+    else
+      return tri3::gradients(x, B);
+  }
   return Element<Dim>::gradients(x, B);
 }
 

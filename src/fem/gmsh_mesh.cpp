@@ -43,12 +43,18 @@ void collect(FeMesh<Dim>& mesh, std::vector<std::array<int, N>>& out, int type, 
   }
 }
 
-// Positive volume for every tetrahedron (Gmsh orients them, but a file may not).
-void orient(HexMesh& mesh) {
-  for (auto& t : mesh.tets) {
-    Vec3 x[4], B[4];
-    for (int k = 0; k < 4; ++k) x[k] = mesh.nodes[t[k]];
-    if (tet4::gradients(x, B) < 0) std::swap(t[1], t[2]);
+// Positive volume (area) for every simplex (Gmsh orients them, but a file may not).
+template <int Dim>
+void orient(FeMesh<Dim>& mesh) {
+  for (auto& t : mesh.simplices) {
+    Vec<Dim> x[Dim + 1], B[Dim + 1];
+    for (int k = 0; k <= Dim; ++k) x[k] = mesh.nodes[t[k]];
+    double V;
+    if constexpr (Dim == 3)
+      V = tet4::gradients(x, B);
+    else
+      V = tri3::gradients(x, B);
+    if (V < 0) std::swap(t[1], t[2]);
   }
 }
 
@@ -103,8 +109,8 @@ HexMesh tetMesh(const ShapeSpec& shape, double size, const std::vector<ClipPlane
   gmsh::option::setNumber("Mesh.MaxNumThreads2D", 1);
   gmsh::model::mesh::generate(3);
   HexMesh mesh;
-  collect<3, 4>(mesh, mesh.tets, 4, 1.0);
-  orient(mesh);
+  collect<3, 4>(mesh, mesh.simplices, 4, 1.0);
+  orient<3>(mesh);
   return mesh;
 }
 
@@ -119,11 +125,12 @@ FeMesh<Dim> readFemMsh(const std::string& path, double scale, const SourceLocati
     gmsh::open(path);
     if constexpr (Dim == 3) {
       collect<3, 8>(m, m.elements, 5, scale);  // hexahedra: Gmsh's node order is VTK's
-      collect<3, 4>(m, m.tets, 4, scale);
-      orient(m);
+      collect<3, 4>(m, m.simplices, 4, scale);
     } else {
-      collect<2, 4>(m, m.elements, 3, scale);
+      collect<2, 4>(m, m.elements, 3, scale);   // quadrilaterals
+      collect<2, 3>(m, m.simplices, 2, scale);  // triangles
     }
+    orient(m);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -135,7 +142,8 @@ FeMesh<Dim> readFemMsh(const std::string& path, double scale, const SourceLocati
     throw InputError("mesh file '" + path + "' holds no " +
                          (Dim == 3 ? std::string("tetrahedron or hexahedron (Gmsh element types "
                                                  "4, 5)")
-                                   : std::string("quadrilateral (Gmsh element type 3)")),
+                                   : std::string("quadrilateral or triangle (Gmsh element "
+                                                 "types 3, 2)")),
                      where);
   return m;
 }

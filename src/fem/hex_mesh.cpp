@@ -196,7 +196,7 @@ void clipMesh(FeMesh<Dim>& mesh, int axis, double position, int side, double siz
     list = std::move(kept);
   };
   keep(mesh.elements);
-  keep(mesh.tets);
+  keep(mesh.simplices);
   std::vector<int> renumber(mesh.nodes.size(), -1);
   std::vector<Vec<Dim>> nodes;
   auto number = [&](auto& list) {
@@ -212,7 +212,7 @@ void clipMesh(FeMesh<Dim>& mesh, int axis, double position, int side, double siz
       }
   };
   number(mesh.elements);
-  number(mesh.tets);
+  number(mesh.simplices);
   mesh.nodes = std::move(nodes);
 }
 
@@ -220,29 +220,33 @@ template <int Dim>
 void checkMesh(const FeMesh<Dim>& mesh, const std::string& what, const SourceLocation& where) {
   constexpr int kN = Dim == 3 ? 8 : 4;
   if (mesh.size() == 0) throw InputError(what + ": the mesh has no elements", where);
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-    const auto& h = mesh.tets[t];
+  for (std::size_t t = 0; t < mesh.simplices.size(); ++t) {
+    const auto& h = mesh.simplices[t];
     const std::size_t e = mesh.elements.size() + t;
     for (const int a : h)
       if (a < 0 || static_cast<std::size_t>(a) >= mesh.nodes.size())
         throw InputError(what + ": element " + std::to_string(e) + " names node " +
                              std::to_string(a) + ", which does not exist",
                          where);
-    if constexpr (Dim == 3) {
-      Vec3 x[4], B[4];
-      double longest = 0;
-      for (int k = 0; k < 4; ++k) {
-        x[k] = mesh.nodes[h[k]];
-        for (int j = 0; j < k; ++j) longest = std::max(longest, (x[k] - x[j]).norm());
-      }
-      const double V = tet4::gradients(x, B);
-      if (!(V > 1e-9 * longest * longest * longest)) {
-        const Vec3 c = (x[0] + x[1] + x[2] + x[3]) / 4.0;
-        std::ostringstream msg;
-        msg << what << ": element " << e << " (a tetrahedron) at (" << c.x() << ", " << c.y()
-            << ", " << c.z() << ") m is inverted or degenerate (its volume is " << V << " m^3)";
-        throw InputError(msg.str(), where);
-      }
+    Vec<Dim> x[Dim + 1], B[Dim + 1], c = Vec<Dim>::Zero();
+    double longest = 0;
+    for (int k = 0; k <= Dim; ++k) {
+      x[k] = mesh.nodes[h[k]], c += x[k] / double(Dim + 1);
+      for (int j = 0; j < k; ++j) longest = std::max(longest, (x[k] - x[j]).norm());
+    }
+    double V;
+    if constexpr (Dim == 3)
+      V = tet4::gradients(x, B);
+    else
+      V = tri3::gradients(x, B);
+    if (!(V > 1e-9 * std::pow(longest, Dim))) {
+      std::ostringstream msg;
+      msg << what << ": element " << e << (Dim == 3 ? " (a tetrahedron)" : " (a triangle)")
+          << " at (" << c[0];
+      for (int d = 1; d < Dim; ++d) msg << ", " << c[d];
+      msg << ") m is inverted or degenerate (its " << (Dim == 3 ? "volume" : "area") << " is " << V
+          << (Dim == 3 ? " m^3)" : " m^2)");
+      throw InputError(msg.str(), where);
     }
   }
   for (std::size_t e = 0; e < mesh.elements.size(); ++e) {

@@ -21,8 +21,10 @@ template <int Dim>
 struct FeMesh {
   std::vector<Vec<Dim>> nodes;
   std::vector<std::array<int, Dim == 3 ? 8 : 4>> elements;
-  std::vector<std::array<int, 4>> tets;  // 3D: four-node tetrahedra (fem/element.hpp), after them
-  std::size_t size() const { return elements.size() + tets.size(); }
+  // Simplices after them: four-node tetrahedra (3D), three-node triangles (2D), counted
+  // counter-clockwise / with positive volume (fem/element.hpp).
+  std::vector<std::array<int, Dim + 1>> simplices;
+  std::size_t size() const { return elements.size() + simplices.size(); }
 };
 using HexMesh = FeMesh<3>;
 using QuadMesh = FeMesh<2>;

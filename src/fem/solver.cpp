@@ -55,8 +55,8 @@ void Solver<Dim>::addBody(const FeMesh<Dim>& mesh, int body, int material, const
     m_.push_back(0.0), nodeSize_.push_back(size), nodeBody_.push_back(body);
     constraint_.push_back(0);
   }
-  auto add = [&](const auto& h, bool tet) {
-    const int N = tet ? 4 : kNodes;
+  auto add = [&](const auto& h, bool simplex) {
+    const int N = simplex ? Dim + 1 : kNodes;
     std::array<int, kNodes> n;
     n.fill(-1);
     V x[kNodes], B[kNodes];
@@ -65,15 +65,15 @@ void Solver<Dim>::addBody(const FeMesh<Dim>& mesh, int body, int material, const
       n[k] = first + h[k], x[k] = mesh.nodes[h[k]] - mesh.nodes[h[0]];
       r += mesh.nodes[h[k]][0] / N;
     }
-    const double Vol = gradientsOf<Dim>(x, B, tet) * (axisymmetric_ ? r : 1.0);
-    hex_.push_back(n), tet_.push_back(tet);
+    const double Vol = gradientsOf<Dim>(x, B, simplex) * (axisymmetric_ ? r : 1.0);
+    hex_.push_back(n), simplex_.push_back(simplex);
     material_.push_back(material), body_.push_back(body);
     volume0_.push_back(Vol), mass_.push_back(mat.rho0 * Vol), rho_.push_back(mat.rho0);
     state_.push_back(s0);
     for (int k = 0; k < N; ++k) m_[n[k]] += mat.rho0 * Vol / N;
   };
   for (const auto& h : mesh.elements) add(h, false);
-  for (const auto& h : mesh.tets) add(h, true);
+  for (const auto& h : mesh.simplices) add(h, true);
 }
 
 template <int Dim>
@@ -216,7 +216,7 @@ void Solver<Dim>::elementForces(double time, double dt) {
     if (eroded_[e]) continue;  // its forces stay zero, its step infinite
     const auto& n = hex_[e];
     const int N = nodesOf(e);
-    const bool tet = N != kNodes;
+    const bool simplex = N != kNodes;
     const Material& mat = materials_[material_[e]];
     PointState& s = state_[e];
     V x[kNodes], xm[kNodes], v[kNodes], B[kNodes], Bm[kNodes];
@@ -229,17 +229,17 @@ void Solver<Dim>::elementForces(double time, double dt) {
     // A: the gradients' measure (3D the volume, 2D the area); Vol: the element's volume (2D per
     // metre, or per radian r A in an axisymmetric run); r, rMid: its mean radius now and at
     // mid-step (axisymmetric).
-    const double A = gradientsOf<Dim>(x, B, tet);
-    const double Am = dt > 0 ? gradientsOf<Dim>(xm, Bm, tet) : A;
+    const double A = gradientsOf<Dim>(x, B, simplex);
+    const double Am = dt > 0 ? gradientsOf<Dim>(xm, Bm, simplex) : A;
     if (dt <= 0)
       for (int k = 0; k < N; ++k) Bm[k] = B[k];
     double r = 1, rMid = 1, vr = 0;
     if (axi) {
       r = 0, rMid = 0;
-      for (int k = 0; k < kNodes; ++k) r += x[k][0], rMid += xm[k][0], vr += v[k][0];
-      r = origin[0] + r / kNodes;
-      rMid = origin[0] - 0.5 * dt * v[0][0] + rMid / kNodes;
-      vr /= kNodes;
+      for (int k = 0; k < N; ++k) r += x[k][0], rMid += xm[k][0], vr += v[k][0];
+      r = origin[0] + r / N;
+      rMid = origin[0] - 0.5 * dt * v[0][0] + rMid / N;
+      vr /= N;
     }
     const double Vol = A * r, Vm = Am * rMid;
     if (!(A > 0) || !(Am > 0) || !(r > 0) || !(rMid > 0)) {
@@ -256,10 +256,10 @@ void Solver<Dim>::elementForces(double time, double dt) {
       kin.D = 0.5 * (L + L.transpose());
       kin.W = 0.5 * (L - L.transpose());
       kin.dF = Mat3::Identity() + dt * L;
-      l = tet ? tet4::edgeLength(Vol) : std::cbrt(Vol);
+      l = simplex ? tet4::edgeLength(Vol) : std::cbrt(Vol);
     } else {
       Mat<2> L = Mat<2>::Zero();
-      for (int k = 0; k < 4; ++k) L.noalias() += v[k] * Bm[k].transpose();
+      for (int k = 0; k < N; ++k) L.noalias() += v[k] * Bm[k].transpose();
       L /= Am;
       Mat3 L3 = embed3<2>(L);
       if (axi) {
@@ -271,7 +271,7 @@ void Solver<Dim>::elementForces(double time, double dt) {
         kin.W = embed3<2>(Mat<2>(0.5 * (L - L.transpose())));
       }
       kin.dF = Mat3::Identity() + dt * L3;
-      l = std::sqrt(A);
+      l = simplex ? tri3::edgeLength(A) : std::sqrt(A);
     }
     const double rhoMid = mass_[e] / Vm;
     rho_[e] = mass_[e] / Vol;
@@ -296,9 +296,9 @@ void Solver<Dim>::elementForces(double time, double dt) {
     // Stable step of the element.
     double le;
     if constexpr (Dim == 3)
-      le = tet ? tet4::characteristicLength(x, A) : Element<Dim>::characteristicLength(x, A);
+      le = simplex ? tet4::characteristicLength(x, A) : Element<Dim>::characteristicLength(x, A);
     else
-      le = Element<Dim>::characteristicLength(x, A);
+      le = simplex ? tri3::characteristicLength(x, A) : Element<Dim>::characteristicLength(x, A);
     const double Qv = trD < 0 ? cl * c + cq * le * std::abs(trD) : 0.0;
     dtElement_[e] = le / (Qv + std::sqrt(Qv * Qv + c * c));
 
@@ -311,7 +311,7 @@ void Solver<Dim>::elementForces(double time, double dt) {
       V X[kNodes], B0[kNodes];
       double r0 = 0;
       for (int k = 0; k < N; ++k) X[k] = x0_[n[k]] - x0_[n[0]], r0 += x0_[n[k]][0] / N;
-      const double A0 = gradientsOf<Dim>(X, B0, tet);
+      const double A0 = gradientsOf<Dim>(X, B0, simplex);
       Mat<Dim> Fd = Mat<Dim>::Zero();
       for (int k = 0; k < N; ++k) Fd.noalias() += x[k] * B0[k].transpose();
       Mat3 F;
@@ -338,13 +338,13 @@ void Solver<Dim>::elementForces(double time, double dt) {
       for (int k = 0; k < N; ++k) f[k] = -(sigma * B[k]);
     } else {
       const Mat<2> s2 = sigma.topLeftCorner<2, 2>();
-      for (int k = 0; k < 4; ++k) f[k] = -r * (s2 * B[k]);
+      for (int k = 0; k < N; ++k) f[k] = -r * (s2 * B[k]);
       if (axi)
-        for (int k = 0; k < 4; ++k) f[k][0] -= 0.25 * A * sigma(2, 2);
+        for (int k = 0; k < N; ++k) f[k][0] -= A / N * sigma(2, 2);
     }
 
-    // Hourglass control (a tetrahedron has no hourglass modes).
-    if (kappa > 0 && !tet) {
+    // Hourglass control (a simplex has no hourglass modes).
+    if (kappa > 0 && !simplex) {
       double hgWork = 0, gammaMax = 0;
       V hg[kNodes];
       for (int k = 0; k < kNodes; ++k) hg[k].setZero();
@@ -526,7 +526,7 @@ CellView Solver<Dim>::cells() const {
   for (std::size_t e = 0; e < hex_.size(); ++e) {
     for (int k = 0; k < nodesOf(e); ++k) c.connectivity.push_back(hex_[e][k]);
     c.offsets.push_back(static_cast<std::int64_t>(c.connectivity.size()));
-    c.types.push_back(nodesOf(e) == kNodes ? Element<Dim>::kVtkType : 10);
+    c.types.push_back(nodesOf(e) == kNodes ? Element<Dim>::kVtkType : Dim == 3 ? 10 : 5);
   }
   return c;
 }
@@ -709,7 +709,7 @@ std::size_t Solver<Dim>::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(x_) + bytes(v_) + bytes(a_) + bytes(m_) + bytes(nodeSize_) + bytes(nodeBody_) +
          bytes(constraint_) + bytes(id_) + bytes(nodeRho_) + bytes(nodeDamage_) + bytes(hex_) +
-         bytes(tet_) + bytes(material_) + bytes(body_) + bytes(volume0_) + bytes(mass_) +
+         bytes(simplex_) + bytes(material_) + bytes(body_) + bytes(volume0_) + bytes(mass_) +
          bytes(rho_) + bytes(dtElement_) + bytes(hourglassWork_) + bytes(state_) + bytes(force_) +
          bytes(hourglassQ_) + bytes(bad_) + bytes(damage_) + bytes(eroded_) + bytes(erodedEnergy_) +
          bytes(x0_) + bytes(offsets_) + bytes(entries_) + bytes(fWall_) + bytes(fWallOld_) +

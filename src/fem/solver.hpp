@@ -179,8 +179,8 @@ class Solver final : public BodySolver<Dim> {
 
   // Elements.
   std::vector<std::array<int, kNodes>> hex_;  // a tetrahedron: its four nodes, then -1
-  std::vector<std::uint8_t> tet_;             // 3D: 1 for a four-node tetrahedron
-  int nodesOf(std::size_t e) const { return Dim == 3 && tet_[e] ? 4 : kNodes; }
+  std::vector<std::uint8_t> simplex_;         // 1 for a tetrahedron (3D) or a triangle (2D)
+  int nodesOf(std::size_t e) const { return simplex_[e] ? Dim + 1 : kNodes; }
   std::vector<std::int32_t> material_, body_;
   std::vector<double> volume0_, mass_, rho_, dtElement_, hourglassWork_, damage_;
   std::vector<PointState> state_;

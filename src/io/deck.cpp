@@ -270,10 +270,6 @@ Config readDeck(const std::string& path) {
         r.fail(sn,
                "solver fem runs in 2D (quad4, plane strain or axisymmetric) or 3D (hex8): the "
                "deck needs dimension: 2, axisymmetric or 3");
-      if (D == 2 && b.mesh.kind == fdem::MeshKind::Unstructured)
-        r.fail(n["mesh"]["type"],
-               "an unstructured FEM mesh is of tetrahedra, in 3D; a 2D FEM body is meshed with "
-               "quadrilaterals (mesh type structured, or a file)");
       if (const auto* sphere = std::get_if<SphereSpec>(&b.shape); sphere && sphere->innerRadius > 0)
         r.fail(sn,
                "an FEM body is a box, a cylinder or a solid sphere (hex8 or quad4 meshes); a "

@@ -121,9 +121,11 @@ SizeEstimate checkDeckLimits(const Config& cfg) {
     // An FDEM body's triangles: two per square of its element size; an FEM body's hexahedra
     // (quadrilaterals in 2D): one per cube (square).
     const bool meshed = b.solver == "fdem" || b.solver == "fem";
-    // Gmsh's tetrahedra of size h: about six per h^3.
-    const bool tets = b.solver == "fem" && b.mesh.kind == fdem::MeshKind::Unstructured;
-    const double points = b.solver == "fdem" ? 2 * cells : tets ? 6 * cells : cells;
+    // Gmsh's tetrahedra of size h: about six per h^3 (triangles: about 2.5 per h^2).
+    const bool simplices = b.solver == "fem" && b.mesh.kind == fdem::MeshKind::Unstructured;
+    const double points = b.solver == "fdem" ? 2 * cells
+                          : simplices        ? (dim == 3 ? 6 : 2.5) * cells
+                                             : cells;
     (meshed ? size.elements : size.particles) += points;
     if (points > largest) largest = points, largestBody = &b;
   }

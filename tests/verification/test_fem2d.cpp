@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "fdem/mesh.hpp"
 #include "fem/build.hpp"
 #include "fem/element.hpp"
 #include "fem/hex_mesh.hpp"
@@ -167,6 +168,62 @@ TEST(Fem2d, AxisymmetricPatchTestIsExact) {
   for (auto& x : mesh.nodes) x = Vec2(lo + warp(x.x() - lo), warp(x.y()));
   run(mesh, inner, boundary);
   EXPECT_LT(inner, 1e-9 * boundary);
+}
+
+// Three-node triangles (Gmsh's Frontal-Delaunay mesh of a 4 x 4 mm square, 0.7 mm): their area
+// derivatives are those of the area, and the patch tests hold on the unstructured mesh. In
+// axisymmetric geometry the nodes' mean radius of a triangle is its centroid's, so r A is the
+// exact volume per radian and the hydrostatic part is in equilibrium on any mesh: the interior
+// nodes feel no force there either.
+TEST(Fem2d, TrianglesPassThePatchTestsOnAnUnstructuredMesh) {
+  Vec2 t[3] = {Vec2(0.1, 0), Vec2(1.3, 0.4), Vec2(0.2, 0.9)}, B[3];
+  const double A = tri3::gradients(t, B);
+  EXPECT_NEAR(A,
+              0.5 * ((t[1] - t[0]).x() * (t[2] - t[0]).y() - (t[1] - t[0]).y() * (t[2] - t[0]).x()),
+              1e-15);
+  for (int a = 0; a < 3; ++a)
+    for (int d = 0; d < 2; ++d) {
+      Vec2 p[3], m[3], Bp[3];
+      for (int k = 0; k < 3; ++k) p[k] = m[k] = t[k];
+      p[a][d] += 1e-5, m[a][d] -= 1e-5;
+      EXPECT_NEAR(B[a][d], (tri3::gradients(p, Bp) - tri3::gradients(m, Bp)) / 2e-5, 1e-9);
+    }
+  const double lo = 1e-3;
+  BoxSpec box;
+  box.lo = Vec3(lo, 0, 0), box.hi = Vec3(lo + 4e-3, 4e-3, 0);
+  fdem::TriMesh tri = fdem::gmshMesh(box, 0.7e-3);
+  fdem::checkMesh(tri, false, "patch", {});
+  QuadMesh mesh;
+  mesh.nodes = tri.nodes;
+  for (const auto& e : tri.triangles) mesh.simplices.push_back(e);
+  checkMesh<2>(mesh, "patch", {});
+  auto inside = [&](const Vec2& x) {
+    return x.x() > lo + 1e-9 && x.x() < lo + 4e-3 - 1e-9 && x.y() > 1e-9 && x.y() < 4e-3 - 1e-9;
+  };
+  for (const bool axisymmetric : {false, true}) {
+    Options o;
+    o.axisymmetric = axisymmetric;
+    Solver<2> s(o, {elastic(7800, 200e9, 0.3)}, {"patch"});
+    s.addBody(mesh, 0, 0, Vec2::Zero(), 0, 0.7e-3);
+    s.finalise(0);
+    s.initialise();
+    if (axisymmetric)
+      test::expectUniformStress(s, [](const Vec2& x) { return Vec2(40 * x.x(), -25 * x.y()); });
+    else
+      test::expectUniformStress(
+          s, [](const Vec2& x) { return Vec2(30 * x.x() + 12 * x.y(), -20 * x.x() + 8 * x.y()); });
+    double inner = 0, boundary = 0;
+    std::size_t count = 0;
+    for (std::size_t n = 0; n < s.nodeCount(); ++n) {
+      count += inside(mesh.nodes[n]);
+      double& worst = inside(mesh.nodes[n]) ? inner : boundary;
+      worst = std::max(worst, s.accelerations()[n].norm());
+    }
+    ASSERT_GT(count, 5u);
+    ASSERT_GT(boundary, 0);
+    EXPECT_LT(inner, 1e-9 * boundary) << (axisymmetric ? "axisymmetric" : "plane strain");
+    EXPECT_EQ(s.hourglassEnergy(), 0.0);
+  }
 }
 
 // Uniaxial strain in plane strain: a strip along x between rollers at -v0 onto a fixed plane

@@ -28,7 +28,7 @@ using test::step;
 
 double tetVolume(const HexMesh& m) {
   double v = 0;
-  for (const auto& t : m.tets) {
+  for (const auto& t : m.simplices) {
     Vec3 x[4], B[4];
     for (int k = 0; k < 4; ++k) x[k] = m.nodes[t[k]];
     v += tet4::gradients(x, B);
@@ -62,7 +62,7 @@ TEST(FemTet, GmshMeshesEndOnTheSymmetryPlanes) {
   const std::vector<ClipPlane> planes = {{0, 0.0, 1}, {1, 0.0, 1}};
   const HexMesh ball = tetMesh(sphere, size, planes, "ball", {});
   EXPECT_NO_THROW(checkMesh<3>(ball, "ball", {}));
-  EXPECT_GT(ball.tets.size(), 100u);
+  EXPECT_GT(ball.simplices.size(), 100u);
   for (const auto& x : ball.nodes) {
     EXPECT_GT(x.x(), -1e-12);
     EXPECT_GT(x.y(), -1e-12);
