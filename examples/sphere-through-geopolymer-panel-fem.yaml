@@ -1,5 +1,6 @@
 # Seed 001's shot with finite elements, 3D quarter model: the 12.7 mm S2 tool-steel sphere
-# (hex8 sphere mesh, elastic-perfectly plastic von Mises) at 483 m/s, normal incidence, into the
+# (Gmsh's four-node tetrahedra at 1.2 mm, 913 in the quarter, as the seed's 848 C3D4;
+# elastic-perfectly plastic von Mises) at 483 m/s, normal incidence, into the
 # 305 x 305 x 27 mm UHP-GP panel (hex8, AFC-type model of seed 001 Table 1; the model equations
 # are a reconstruction, see src/material/afc.hpp) clamped on its four edges. Penalty contact
 # between the bodies; a panel element erodes at an equivalent plastic strain of 1.5, the value
@@ -16,7 +17,8 @@ bodies:
   sphere:
     material: s2-tool-steel-seed001
     solver: fem
-    resolution: 1.5 mm
+    mesh: {type: unstructured}
+    resolution: 1.2 mm
     sphere: {center: [0, 0, 33.5 mm], radius: 6.35 mm}
     velocity: [0, 0, -483 m/s]
   panel:
