@@ -2,9 +2,9 @@
 // Explicit Lagrangian finite elements: eight-node hexahedra (3D) and four-node quadrilaterals
 // (2D, plane strain or axisymmetric) with one-point integration and Flanagan-Belytschko hourglass
 // control (Flanagan & Belytschko 1981, "A uniform strain hexahedron and quadrilateral with
-// orthogonal hourglass control", IJNME 17:679-706). The hexahedron is described first; the
-// quadrilateral is the same element one dimension down (fem/element.hpp), with the differences
-// listed at the end.
+// orthogonal hourglass control", IJNME 17:679-706), and constant-strain tetrahedra and triangles
+// beside them. The hexahedron is described first; the quadrilateral is the same element one
+// dimension down (fem/element.hpp), with the differences listed at the end.
 //
 // - Kinematics (FB section 3): the mean gradient of each shape function over the element,
 //   B_a = (1/V) integral grad N_a dV = (1/V) dV/dx_a, exact for any trilinear hexahedron; V is a
@@ -49,9 +49,9 @@
 //   (`contact_friction`), each contact also pushes the node by mu times its normal force against
 //   its sliding over the face (no more than stops it within the step), and the face back; the
 //   friction's work is in the contact energy. No self-contact yet.
-// - Lumped masses rho_0 V_0 / 8 per node; central differences through the run's drift /
-//   evaluate / kick. Boundary planes hold the normal velocity (symmetry, roller) or every
-//   component (fixed) of the nodes on them.
+// - Lumped masses: rho_0 V_0 shared equally by an element's nodes; central differences through
+//   the run's drift / evaluate / kick. Boundary planes hold the normal velocity (symmetry, roller)
+//   or every component (fixed) of the nodes on them.
 // - Stonewalls: rigid planes x_axis = position + velocity t that push and never pull. A node
 //   behind one by d is pushed out with the contact spring contact_penalty E h d along the wall's
 //   normal, and with Coulomb friction mu by mu times that push against the node's sliding
