@@ -5,6 +5,7 @@
 // file. The sphere of tetrahedra on a stonewall is in Fem.SphereBouncesOffAStonewall.
 #include <gmsh.h>
 #include <gtest/gtest.h>
+#include <omp.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -60,7 +61,11 @@ TEST(FemTet, GmshMeshesEndOnTheSymmetryPlanes) {
   SphereSpec sphere;
   sphere.center = Vec3(0, 0, 5e-3), sphere.radius = R;
   const std::vector<ClipPlane> planes = {{0, 0.0, 1}, {1, 0.0, 1}};
+  // Gmsh sets OpenMP's thread count for its meshing; the run's count comes back afterwards (a
+  // run with a Gmsh mesh went on on one thread before).
+  omp_set_num_threads(2);
   const HexMesh ball = tetMesh(sphere, size, planes, "ball", {});
+  EXPECT_EQ(omp_get_max_threads(), 2);
   EXPECT_NO_THROW(checkMesh<3>(ball, "ball", {}));
   EXPECT_GT(ball.simplices.size(), 100u);
   for (const auto& x : ball.nodes) {
