@@ -2,8 +2,9 @@
 // Whole-problem benchmark: a 3D elastic-plastic steel cube (47^3 = 103 823 particles,
 // h = 1.3 dx, about 70 neighbours) striking a fixed wall at 300 m/s, 50 steps, on 1 and 2 threads.
 // Prints particle-steps/s, seconds per step by phase and bytes per particle; the last lines are
-// one JSON object per thread count.
-//   build/bench_sph_cube [particles per edge]
+// one JSON object per thread count. `total-lagrangian` runs that formulation (the wall is then a
+// stonewall: a fixed plane is not built for it).
+//   build/bench_sph_cube [particles per edge] [updated-lagrangian | total-lagrangian]
 #include <omp.h>
 
 #include <chrono>
@@ -19,12 +20,14 @@ using namespace shatter;
 
 namespace {
 
-Config cubeDeck(int edge) {
+Config cubeDeck(int edge, bool totalLagrangian) {
   const double dx = 1e-3;
   const std::string side = std::to_string(edge * dx);
   const std::string text =
       "problem: bench-cube\ndimension: 3\nend_time: 1 s\n"
-      "boundaries:\n  - {type: fixed, plane: z = 0}\n"
+      "boundaries:\n  - {type: " +
+      std::string(totalLagrangian ? "stonewall" : "fixed") + ", plane: z = 0}\n" +
+      (totalLagrangian ? "sph: {formulation: total-lagrangian}\n" : "") +
       "bodies:\n  cube:\n"
       "    material: {density: 7850 kg/m^3, elastic: {young_modulus: 200 GPa, poisson_ratio: 0.29},"
       " eos: {type: linear}, strength: {type: von-mises, yield_stress: 350 MPa}}\n"
@@ -75,7 +78,12 @@ Result run(const Config& cfg, int threads, int steps) {
 
 int main(int argc, char** argv) {
   const int edge = argc > 1 ? std::atoi(argv[1]) : 47;
-  const Config cfg = cubeDeck(edge);
+  const std::string formulation = argc > 2 ? argv[2] : "updated-lagrangian";
+  if (formulation != "updated-lagrangian" && formulation != "total-lagrangian") {
+    std::fprintf(stderr, "formulation must be updated-lagrangian or total-lagrangian\n");
+    return 2;
+  }
+  const Config cfg = cubeDeck(edge, formulation == "total-lagrangian");
   std::vector<Result> results;
   for (int threads : {1, 2}) {
     const Result r = run(cfg, threads, 50);
@@ -91,8 +99,8 @@ int main(int argc, char** argv) {
   std::printf("speed-up 2 threads / 1 thread: %.2f\n", results[1].rate / results[0].rate);
   for (const auto& r : results)
     std::printf(
-        "{\"particles\": %zu, \"threads\": %d, \"particle_steps_per_s\": %.6g, "
-        "\"bytes_per_particle\": %.0f}\n",
-        r.particles, r.threads, r.rate, r.bytesPerParticle);
+        "{\"formulation\": \"%s\", \"particles\": %zu, \"threads\": %d, "
+        "\"particle_steps_per_s\": %.6g, \"bytes_per_particle\": %.0f}\n",
+        formulation.c_str(), r.particles, r.threads, r.rate, r.bytesPerParticle);
   return 0;
 }

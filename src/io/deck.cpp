@@ -90,12 +90,69 @@ void checkRadius(const YamlReader& r, const YAML::Node& body, const ShapeSpec& s
     refuse(body["cylinder"]["base"], c->base[0]);
 }
 
+// What the total-Lagrangian SPH form supports: its particles keep their reference neighbours,
+// so two SPH bodies meet only where they are bonded (one continuum), and a boundary is a mirror
+// in the reference configuration (a symmetry plane) or a penalty plane (a stonewall).
+void checkTotalLagrangian(const YamlReader& r, const YAML::Node& at, const Config& cfg) {
+  if (cfg.axisymmetric)
+    r.fail(at,
+           "formulation: total-lagrangian runs in 1D, 2D (plane strain) and 3D, not yet in "
+           "axisymmetric geometry");
+  for (const auto& b : cfg.boundaries)
+    if (b.type == BoundaryType::Fixed)
+      throw InputError(
+          "a fixed plane is not built for formulation: total-lagrangian (use a symmetry plane or "
+          "a stonewall)",
+          b.where);
+  std::vector<int> sph;
+  for (std::size_t k = 0; k < cfg.bodies.size(); ++k)
+    if (cfg.bodies[k].solver == "sph") sph.push_back(static_cast<int>(k));
+  for (std::size_t a = 0; a < sph.size(); ++a)
+    for (std::size_t b = a + 1; b < sph.size(); ++b) {
+      const bool bonded = std::any_of(cfg.bonded.begin(), cfg.bonded.end(), [&](const auto& pair) {
+        return (pair.first == sph[a] && pair.second == sph[b]) ||
+               (pair.first == sph[b] && pair.second == sph[a]);
+      });
+      if (!bonded)
+        throw InputError("bodies '" + cfg.bodies[sph[a]].name + "' and '" +
+                             cfg.bodies[sph[b]].name +
+                             "' would meet in contact, which formulation: total-lagrangian does "
+                             "not model (its particles keep their neighbours): bond them or use "
+                             "the updated form",
+                         cfg.bodies[sph[b]].where);
+    }
+}
+
 void readSph(const YamlReader& r, const YAML::Node& n, sph::Options& o) {
-  r.allowKeys(n,
-              {"kernel", "h_factor", "alpha", "beta", "shear_limiter", "viscosity_switch",
-               "alpha_min", "switch_decay", "artificial_stress", "artificial_stress_exponent",
-               "xsph", "gradient_correction", "cfl", "sort_every"},
-              "sph");
+  r.allowKeys(
+      n,
+      {"kernel", "h_factor", "alpha", "beta", "shear_limiter", "viscosity_switch", "alpha_min",
+       "switch_decay", "artificial_stress", "artificial_stress_exponent", "xsph",
+       "gradient_correction", "cfl", "sort_every", "formulation", "hourglass", "wall_penalty"},
+      "sph");
+  if (n["formulation"]) {
+    const std::string f = r.text(n["formulation"], "formulation");
+    if (f == "total-lagrangian")
+      o.totalLagrangian = true;
+    else if (f == "updated-lagrangian")
+      o.totalLagrangian = false;
+    else
+      r.fail(n["formulation"],
+             "unknown SPH formulation '" + f + "' (known: updated-lagrangian, total-lagrangian)");
+  }
+  for (const char* key : {"hourglass", "wall_penalty"})
+    if (n[key] && !o.totalLagrangian)
+      r.fail(n[key], std::string(key) + " needs formulation: total-lagrangian");
+  o.hourglass = r.quantity(n, "hourglass", dim::none, Range{0.0, 50.0}, o.hourglass);
+  o.wallPenalty = r.quantity(n, "wall_penalty", dim::none, Range{0.01, 10.0}, o.wallPenalty);
+  if (o.totalLagrangian) {
+    // The total-Lagrangian form has no tensile instability and keeps its particles ordered.
+    for (const char* key : {"artificial_stress", "xsph"})
+      if (n[key] && r.quantity(n, key, dim::none, Range{0.0, 1.0}, 0.0) > 0)
+        r.fail(n[key], std::string(key) +
+                           " treats the updated form's tensile instability and particle "
+                           "disorder; formulation: total-lagrangian has neither");
+  }
   if (n["kernel"]) {
     const std::string k = r.text(n["kernel"], "kernel");
     if (k == "cubic-spline")
@@ -400,6 +457,7 @@ Config readDeck(const std::string& path) {
           throw InputError("a stonewall acts on SPH and FEM bodies; body '" + b.name +
                                "' is solver fdem (use a roller or a fixed plane)",
                            bc.where);
+  if (cfg.sph.totalLagrangian) checkTotalLagrangian(r, root["sph"]["formulation"], cfg);
   if (const auto gs = root["gauges"]) {
     if (!gs.IsMap()) r.fail(gs, "gauges must be a map of named gauges");
     for (const auto& kv : gs) {

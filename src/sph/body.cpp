@@ -83,9 +83,11 @@ void SphBodies<Dim>::save(ArchiveWriter& out) const {
   out.putScalar<std::int64_t>("sph/last_sort_step", solver_.lastSortStep());
   out.putScalar("sph/build_time", solver_.buildTime());
   const Budgets& b = solver_.budgets();
-  out.put("sph/budgets",
-          std::vector<double>{b.boundaryWork, b.boundaryPower, b.viscousWork, b.viscousPower,
-                              b.artificialWork, b.artificialPower, b.plasticWork});
+  out.put("sph/budgets", std::vector<double>{b.boundaryWork, b.boundaryPower, b.viscousWork,
+                                             b.viscousPower, b.artificialWork, b.artificialPower,
+                                             b.plasticWork, b.hourglassWork, b.hourglassPower});
+  if (solver_.options().totalLagrangian)
+    out.put("sph/reference_volume", solver_.referenceVolumes(), n);
 }
 
 template <int Dim>
@@ -115,9 +117,19 @@ void SphBodies<Dim>::restore(const ArchiveReader& in, double time, double dt, lo
   p.nReal = built;
   std::vector<double> v;
   in.get("sph/budgets", v);
-  if (v.size() != 7)
-    in.refuse("dataset 'sph/budgets' holds " + std::to_string(v.size()) + " values, not 7");
-  const Budgets budgets{v[0], v[1], v[2], v[3], v[4], v[5], v[6]};
+  if (v.size() != 9)
+    in.refuse("dataset 'sph/budgets' holds " + std::to_string(v.size()) + " values, not 9");
+  const Budgets budgets{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]};
+  if (solver_.options().totalLagrangian) {
+    std::vector<double> volumes;
+    in.get("sph/reference_volume", volumes);
+    check("reference_volume", volumes);
+    for (std::size_t i = 0; i < built; ++i)
+      if (!(volumes[i] > 0))
+        in.refuse("dataset 'sph/reference_volume' is not positive at particle " +
+                  std::to_string(i));
+    solver_.setReferenceVolumes(std::move(volumes));
+  }
   solver_.restoreClock(time, dt, steps, in.getScalar<std::int64_t>("sph/last_sort_step"),
                        in.getScalar<double>("sph/build_time"), budgets);
 }
@@ -135,6 +147,8 @@ EnergyTerms SphBodies<Dim>::energy() const {
   e.parts = {{"plastic_work", turn * b.plasticWork}, {"viscous_heating", turn * b.viscousWork}};
   if (solver_.options().artificialStress > 0)
     e.parts.emplace_back("artificial_stress_work", turn * b.artificialWork);
+  e.hasHourglass = solver_.options().totalLagrangian;
+  e.hourglass = turn * b.hourglassWork;
   return e;
 }
 

@@ -87,6 +87,7 @@ void Solver<Dim>::integrateBudgets(double dt) {
   budgets_.boundaryWork += dt * budgets_.boundaryPower;
   budgets_.viscousWork += dt * budgets_.viscousPower;
   budgets_.artificialWork += dt * budgets_.artificialPower;
+  budgets_.hourglassWork -= dt * budgets_.hourglassPower;
 }
 
 template <int Dim>
@@ -103,7 +104,7 @@ template <int Dim>
 void Solver<Dim>::reduceBudgets() {
   // In particle order, one thread: the sums are the same on any number of threads.
   Budgets& b = budgets_;
-  b.boundaryPower = b.viscousPower = b.artificialPower = 0;
+  b.boundaryPower = b.viscousPower = b.artificialPower = b.hourglassPower = 0;
   for (auto& f : wallForceSum_) f.setZero();
   const auto w = static_cast<std::size_t>(nWalls_);
   for (std::size_t i = 0; i < p_.nReal; ++i) {
@@ -112,6 +113,7 @@ void Solver<Dim>::reduceBudgets() {
     b.viscousPower += p_.m[i] * r.viscous;
     b.artificialPower += p_.m[i] * r.artificial;
     b.plasticWork += p_.m[i] * r.plastic;
+    b.hourglassPower += p_.m[i] * r.hourglass;
     for (std::size_t k = 0; k < w; ++k) wallForceSum_[k] -= p_.m[i] * wallForcePart_[i * w + k];
   }
 }
@@ -200,6 +202,8 @@ void Solver<Dim>::buildGhosts() {
   std::vector<Vec<Dim>> ghostX;
   for (std::size_t k = 0; k < planes_.size(); ++k) {
     const auto& plane = planes_[k];
+    // A total-Lagrangian stonewall pushes the particles by a penalty (total_lagrangian.cpp).
+    if (options_.totalLagrangian && plane.stonewall) continue;
     const std::size_t existing = p_.nReal + ghostX.size();
     for (std::size_t i = 0; i < existing; ++i) {
       const Vec<Dim> xi = i < p_.nReal ? p_.x[i] : ghostX[i - p_.nReal];
@@ -242,6 +246,7 @@ void Solver<Dim>::refreshGhosts() {
 template <int Dim>
 bool Solver<Dim>::needsRebuild() const {
   if (nl_.offset.size() != p_.nReal + 1) return true;
+  if (options_.totalLagrangian) return false;  // reference neighbours, built once
   const auto n = static_cast<std::int64_t>(p_.nReal);
   double move2 = 0, growth = 0, hMin = std::numeric_limits<double>::infinity();
 #pragma omp parallel for schedule(static) reduction(max : move2, growth) reduction(min : hMin)
@@ -277,9 +282,12 @@ template <int Dim>
 void Solver<Dim>::buildLists() {
   buildGhosts();
   radius_.resize(p_.size());
+  // The total-Lagrangian lists hold the reference neighbours: they never move, so no skin.
+  const double skin = options_.totalLagrangian ? 1.0 : kSearchSkin;
   for (std::size_t i = 0; i < p_.size(); ++i)
-    radius_[i] = 0.5 * Kernel<Dim>::kSupport * kSearchSkin * p_.h[i];
+    radius_[i] = 0.5 * Kernel<Dim>::kSupport * skin * p_.h[i];
   cells_.build(p_.x, radius_, p_.nReal, nl_);
+  if (options_.totalLagrangian) buildReference();
 }
 
 template <int Dim>
@@ -324,6 +332,10 @@ void Solver<Dim>::moveGhosts() {
 
 template <int Dim>
 void Solver<Dim>::evaluate(double time, double dt) {
+  if (options_.totalLagrangian) {
+    evaluateTotalLagrangian(time, dt);
+    return;
+  }
   auto t0 = Clock::now();
   placePlanes(time);
   if (needsRebuild())
@@ -444,6 +456,7 @@ void Solver<Dim>::updateMaterials(double time, double dt) {
   const double invDim = 1.0 / Dim;
   const bool axi = options_.axisymmetric;
   const bool viscositySwitch = options_.viscositySwitch;
+  const bool totalLagrangian = options_.totalLagrangian;
   rates_.resize(p_.nReal);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -460,8 +473,11 @@ void Solver<Dim>::updateMaterials(double time, double dt) {
       p_.rho[i] *= std::exp(-dt * k.D.trace());
       p_.h[i] = options_.hFactor * std::sqrt(p_.m[i] / (p_.rho[i] * hoopR_[i]));
     } else {
-      p_.rho[i] *= std::exp(-dt * L.trace());
-      p_.h[i] = options_.hFactor * std::pow(p_.m[i] / p_.rho[i], invDim);
+      // Total-Lagrangian: rho = rho_0 / J and h were set with F (total_lagrangian.cpp).
+      if (!totalLagrangian) {
+        p_.rho[i] *= std::exp(-dt * L.trace());
+        p_.h[i] = options_.hFactor * std::pow(p_.m[i] / p_.rho[i], invDim);
+      }
       k.D = embed3<Dim>(0.5 * (L + L.transpose()));
       k.W = embed3<Dim>(0.5 * (L - L.transpose()));
     }
@@ -778,6 +794,7 @@ std::size_t Solver<Dim>::memoryBytes() const {
   add(hoopR_), add(hoopStress_), add(kappa_);
   bytes += cells_.memoryBytes();
   add(ghostSource_), add(ghostPlane_), add(rates_), add(wallForcePart_), add(limiter_);
+  add(vol0Real_), add(refX_), add(refV_), add(refH_), add(shapeInv_), add(defGrad_), add(piola_);
   return bytes;
 }
 

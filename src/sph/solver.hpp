@@ -67,6 +67,13 @@ struct Options {
   double cfl = 0.3;                       // Courant number
   int sortEvery = 50;                     // steps between space-filling-curve reorderings
   bool axisymmetric = false;              // Dim = 2 only: (r, z) meridian plane, masses per radian
+  // The total-Lagrangian formulation (see total_lagrangian.cpp): neighbours, kernels and their
+  // corrected gradients in the reference configuration; the deformation gradient is exact for
+  // any linear motion, and no tensile instability arises. Bodies keep their neighbours, so they
+  // cannot fragment or meet each other in contact: the updated form serves those.
+  bool totalLagrangian = false;
+  double hourglass = 0.1;    // Ganzenmueller's (2015) alpha of the hourglass control
+  double wallPenalty = 1.0;  // total-Lagrangian stonewall spring, in rho c^2 V / dx^2
 };
 
 // A plane x[axis] = position (+ velocity t), modelled by mirror particles. A roller reflects
@@ -118,6 +125,8 @@ struct Budgets {
   double viscousWork = 0, viscousPower = 0;
   double artificialWork = 0, artificialPower = 0;
   double plasticWork = 0;
+  // Total-Lagrangian: the work the hourglass forces took out of the motion.
+  double hourglassWork = 0, hourglassPower = 0;
 };
 
 // Seconds spent in each phase of the step, summed over the run.
@@ -148,6 +157,10 @@ class Solver {
   const std::vector<MirrorPlane>& planes() const { return planes_; }
   std::vector<WallForce> wallForces() const;
   const Budgets& budgets() const { return budgets_; }
+  // Total-Lagrangian: each real particle's reference volume m / rho at t = 0 (a checkpoint
+  // dataset; empty until the first evaluation).
+  const std::vector<double>& referenceVolumes() const { return vol0Real_; }
+  void setReferenceVolumes(std::vector<double> v) { vol0Real_ = std::move(v); }
   double boundaryWork() const { return budgets_.boundaryWork; }
   double buildTime() const { return buildTime_; }
 
@@ -218,6 +231,17 @@ class Solver {
   template <bool Axi>
   void pairForces();
   void checkState() const;
+  // The total-Lagrangian formulation (total_lagrangian.cpp).
+  void evaluateTotalLagrangian(double time, double dt);
+  void buildReference();  // reference positions, volumes, smoothing lengths, shape matrices
+  void referenceKinematics(double dt);
+  template <bool Hourglass>
+  void referenceForces();
+  void wallPenalties();
+  // Calls f(j, X_i - X_j, |X_i - X_j|, h0_ij, (1/R) dW/dR) for each reference neighbour j of a
+  // real particle i (bonded, within the reference kernel's support).
+  template <class F>
+  void forEachReferencePair(std::size_t i, F&& f) const;
 
   Options options_;
   std::vector<Material> materials_;
@@ -236,8 +260,9 @@ class Solver {
   std::vector<Vec<Dim>> wallForcePart_;  // nReal x nWalls_: force of the images on each particle
   // Per real particle / m_i: the power of its image pairs, its viscous heating, its artificial
   // stress work; and its plastic work in the last step.
+  // Total-Lagrangian: the power of its hourglass forces / m_i.
   struct Rates {
-    double boundary = 0, viscous = 0, artificial = 0, plastic = 0;
+    double boundary = 0, viscous = 0, artificial = 0, plastic = 0, hourglass = 0;
   };
   std::vector<Rates> rates_;
   std::vector<double> limiter_;         // Balsara's f per particle, images included
@@ -255,6 +280,13 @@ class Solver {
   bool anyContact_ = false;                // some pair of bodies meets in contact
   std::vector<Mat<Dim>> sigmaRho2_;        // sigma / rho^2 per particle (forces)
   std::vector<Mat<Dim>> compressiveRho2_;  // its negative (compressive) part, for contact
+  // Total-Lagrangian, per particle (images too, from their sources): reference position, volume
+  // and smoothing length; the inverse shape matrix M^-1 (symmetric); the deformation gradient F;
+  // V0 P M^-1 with P = J sigma F^-T the first Piola-Kirchhoff stress.
+  std::vector<double> vol0Real_;
+  std::vector<Vec<Dim>> refX_;
+  std::vector<double> refV_, refH_;
+  std::vector<Mat<Dim>> shapeInv_, defGrad_, piola_;
   double time_ = 0, dt_ = 0;
   double dtReference_ = 0;  // stable step at the start, for the collapse check
   long steps_ = 0;

@@ -37,9 +37,27 @@ bool sameBits(const std::vector<T>& a, const std::vector<T>& b, std::size_t n) {
   return std::memcmp(a.data(), b.data(), n * sizeof(T)) == 0;
 }
 
-sph::Solver<3> runWith(int threads, int steps) {
+// The total-Lagrangian formulation: a ball on a moving penalty stonewall, beside a symmetry
+// plane whose images are reference mirrors.
+constexpr const char* kTotalLagrangianDeck = R"(
+problem: determinism-tl
+dimension: 3
+end_time: 1 ms
+sph: {formulation: total-lagrangian, shear_limiter: balsara, hourglass: 1}
+boundaries:
+  - {type: symmetry, plane: x = 0}
+  - {type: stonewall, plane: z = 2 mm, velocity: 20 m/s, friction: 0.2}
+bodies:
+  ball:
+    material: copper-ofhc-johnson-cook
+    resolution: 0.75 mm
+    sphere: {center: [0, 0, 5 mm], radius: 3 mm}
+    velocity: [0, 50 m/s, -300 m/s]
+)";
+
+sph::Solver<3> runWith(int threads, int steps, const char* deck = kDeck) {
   omp_set_num_threads(threads);
-  auto solver = buildSolver<3>(test::deckFromText(kDeck));
+  auto solver = buildSolver<3>(test::deckFromText(deck));
   solver.initialise();
   for (int s = 0; s < steps; ++s) solver.step();
   return solver;
@@ -69,4 +87,26 @@ TEST(Determinism, OneAndTwoThreadsGiveTheSameBits) {
   for (std::size_t i = 0; i < n; ++i)
     if (a.body[i] == 1) vmax = std::max(vmax, a.v[i].norm());
   EXPECT_GT(vmax, 10.0);
+}
+
+TEST(Determinism, TotalLagrangianOneAndTwoThreadsGiveTheSameBits) {
+  const int before = omp_get_max_threads();
+  const auto one = runWith(1, 150, kTotalLagrangianDeck);
+  const auto two = runWith(2, 150, kTotalLagrangianDeck);
+  omp_set_num_threads(before);
+  const auto& a = one.particles();
+  const auto& b = two.particles();
+  ASSERT_EQ(a.nReal, b.nReal);
+  const std::size_t n = a.nReal;
+  EXPECT_TRUE(sameBits(a.x, b.x, n));
+  EXPECT_TRUE(sameBits(a.v, b.v, n));
+  EXPECT_TRUE(sameBits(a.rho, b.rho, n));
+  EXPECT_TRUE(sameBits(a.state, b.state, n));
+  EXPECT_EQ(one.dt(), two.dt());
+  EXPECT_EQ(one.budgets().hourglassWork, two.budgets().hourglassWork);
+  EXPECT_EQ(one.boundaryWork(), two.boundaryWork());
+  EXPECT_NE(one.boundaryWork(), 0.0);  // the wall pushed
+  double epsMax = 0;
+  for (std::size_t i = 0; i < n; ++i) epsMax = std::max(epsMax, a.state[i].eps_p);
+  EXPECT_GT(epsMax, 0.05);  // and the ball flowed
 }

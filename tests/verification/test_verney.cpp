@@ -49,10 +49,11 @@ double verneyFinalRadius() {
 }
 
 struct Collapse {
-  double finalRadius = 0;   // least inner radius reached, m
-  double energyError = 0;   // of kinetic + internal at the end
-  double plasticShare = 0;  // plastic work over the initial kinetic energy
-  double viscousShare = 0;  // viscous heating over the initial kinetic energy
+  double finalRadius = 0;     // least inner radius reached, m
+  double energyError = 0;     // of kinetic + internal at the end
+  double plasticShare = 0;    // plastic work over the initial kinetic energy
+  double viscousShare = 0;    // viscous heating over the initial kinetic energy
+  double hourglassShare = 0;  // total-Lagrangian: hourglass work over the initial kinetic energy
   std::size_t particles = 0;
 };
 
@@ -113,7 +114,9 @@ sph: )" + sph + "\n");
     if (solver.totals().kinetic < 1e-3 * t0.kinetic) break;  // stopped
   }
   const auto t = solver.totals();
-  c.energyError = std::abs(t.kinetic + t.internal - e0) / e0;
+  const double hourglass = solver.budgets().hourglassWork;
+  c.energyError = std::abs(t.kinetic + t.internal + hourglass - e0) / e0;
+  c.hourglassShare = hourglass / t0.kinetic;
   c.plasticShare = solver.budgets().plasticWork / t0.kinetic;
   c.viscousShare = solver.budgets().viscousWork / t0.kinetic;
   return c;
@@ -158,4 +161,31 @@ TEST(Verney, CylindricalShellStopsWithinTwoPercentOfTheAnalyticRadius) {
   const double plainFine = run("0.25 mm", "{gradient_correction: true}").first;
   EXPECT_GT(plainFine, 0.0);                 // stopped short by the viscosity
   EXPECT_LT(plainFine, 0.75 * plainCoarse);  // and closer at the finer spacing (first order: 0.5)
+}
+
+// The total-Lagrangian formulation (sph: {formulation: total-lagrangian}) keeps its reference
+// neighbours, so the flow cannot band along the lattice, and with Balsara's limiter it converges
+// to the analytic radius: +1.91, +0.74, +0.20 % at 0.5, 0.25, 0.125 mm (the last not run here:
+// a minute). The hourglass control takes 1.6 % and 0.6 % of the energy at the two spacings run
+// here, the viscosity 3.3 % and 1.4 %. Without hourglass control (hourglass: 0) the series is
+// -1.37, -0.81, -0.70 %; with hourglass: 1, +5.65, +2.31, +0.68 % (README, the Verney
+// implosion).
+TEST(Verney, TotalLagrangianShellConvergesToTheAnalyticRadius) {
+  const double exact = verneyFinalRadius();
+  const auto run = [&](const char* res) {
+    const char* sph = "{formulation: total-lagrangian, shear_limiter: balsara}";
+    const Collapse c = collapse(res, sph);
+    std::printf(
+        "Verney cylinder, sph %s, dx %s (%zu particles): a_f %.4f mm (exact %.4f, %+.2f %%), "
+        "plastic work %.1f %%, viscous heating %.1f %%, hourglass work %.1f %% of the kinetic "
+        "energy, energy error %.1e\n",
+        sph, res, c.particles, 1e3 * c.finalRadius, 1e3 * exact, 100 * (c.finalRadius / exact - 1),
+        100 * c.plasticShare, 100 * c.viscousShare, 100 * c.hourglassShare, c.energyError);
+    EXPECT_LT(c.energyError, 1e-4);  // kinetic + internal + hourglass work
+    return c.finalRadius / exact - 1;
+  };
+  const double coarse = run("0.5 mm"), fine = run("0.25 mm");
+  EXPECT_NEAR(coarse, 0.0, 0.02);
+  EXPECT_NEAR(fine, 0.0, 0.02);
+  EXPECT_LT(std::abs(fine), 0.5 * std::abs(coarse));  // first order or better
 }

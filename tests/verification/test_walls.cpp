@@ -11,27 +11,11 @@
 #include <string>
 
 #include "support/deck.hpp"
+#include "support/wall_rebound.hpp"
 
 using namespace shatter;
 
 namespace {
-
-// A 20 mm elastic steel rod (Poisson ratio 0: uniaxial stress is uniaxial strain, so the 1D rod
-// is exact) at 10 m/s onto a standing stonewall. One-dimensional elasticity: the wall holds the
-// rod for 2 L / c, with the stress rho c v, and lets it go at the speed it came with.
-constexpr const char* kRod = R"(
-problem: rod-on-stonewall
-dimension: 1
-end_time: 16 us
-bodies:
-  rod:
-    material: {density: 7850 kg/m^3, elastic: {young_modulus: 200 GPa, poisson_ratio: 0.0}, eos: {type: linear}, strength: {type: elastic}}
-    resolution: 0.25 mm
-    box: {min: [0], max: [20 mm]}
-    velocity: [-10 m/s]
-boundaries:
-  - {type: stonewall, plane: x = 0, name: anvil}
-)";
 
 double energyOf(const sph::Solver<1>& s) {
   const auto t = s.totals();
@@ -41,23 +25,10 @@ double energyOf(const sph::Solver<1>& s) {
 }  // namespace
 
 TEST(Walls, StonewallPushesTheRodBackAndKeepsItsEnergy) {
-  auto solver = buildSolver<1>(test::deckFromText(kRod));
-  solver.initialise();
-  const double e0 = energyOf(solver), p0 = solver.totals().momentum[0];
-  double force = solver.wallForces().at(0).normal, impulse = 0, leastForce = force;
-  double worstEnergy = 0, released = -1;
-  while (solver.time() < 16e-6) {
-    const double dt = solver.dt();
-    solver.step();
-    const double next = solver.wallForces()[0].normal;
-    // A kick-drift-kick step changes the momentum by dt (F_n + F_n+1) / 2: the wall's impulse.
-    impulse += 0.5 * dt * (force + next);
-    force = next;
-    leastForce = std::min(leastForce, force);
-    if (released < 0 && solver.time() > 1e-6 && force == 0) released = solver.time();
-    worstEnergy = std::max(worstEnergy, std::abs(energyOf(solver) - e0) / e0);
-  }
-  const double momentumChange = solver.totals().momentum[0] - p0;
+  auto solver = buildSolver<1>(test::deckFromText(test::kRodOnStonewall));
+  const test::WallRebound r = test::reboundFromWall(solver, 16e-6, energyOf);
+  const double worstEnergy = r.worstEnergy, impulse = r.impulse, released = r.released;
+  const double momentumChange = r.momentumChange, leastForce = r.leastForce;
   const double v = test::meanVelocity(solver);
   const double c = std::sqrt(200e9 / 7850), contact = 2 * 20e-3 / c;
   std::printf(
@@ -86,12 +57,12 @@ TEST(Walls, StonewallPushesTheRodBackAndKeepsItsEnergy) {
 // (2 L / c) back to -10 m/s (4 L / c), through 0 at 3 L / c; a rod that left a stonewall keeps
 // moving away.
 TEST(Walls, RollerHoldsWhatAStonewallLetsGo) {
-  std::string deck = kRod;
+  std::string deck = test::kRodOnStonewall;
   const std::string wall = "{type: stonewall, plane: x = 0, name: anvil}";
   deck.replace(deck.find(wall), wall.size(), "{type: roller, plane: x = 0}");
   const double t = 3 * 20e-3 / std::sqrt(200e9 / 7850);
   auto roller = buildSolver<1>(test::deckFromText(deck));
-  auto stonewall = buildSolver<1>(test::deckFromText(kRod));
+  auto stonewall = buildSolver<1>(test::deckFromText(test::kRodOnStonewall));
   roller.initialise(), stonewall.initialise();
   test::advanceTo(roller, t), test::advanceTo(stonewall, t);
   std::printf("at 3 L / c: rod on a roller %.3f m/s, on a stonewall %.3f m/s\n",
@@ -105,11 +76,12 @@ TEST(Walls, RollerHoldsWhatAStonewallLetsGo) {
 // Mie-Grueneisen EOS drives an elastic precursor (about 6520 m/s) and a plastic wave (about
 // 5506 m/s) with the pressure 1.446 GPa behind it. The fronts are where the velocity crosses the
 // middle of each jump; their speeds come from two times, so the start-up offset cancels.
-TEST(Walls, MovingStonewallDrivesTheElasticPlasticPiston) {
+// `sph` is the deck's sph block ("" for the example's own).
+void checkPiston(const std::string& sph) {
   std::ifstream in(std::string(SHATTER_SOURCE_DIR) + "/examples/piston-elastic-plastic-1d.yaml");
   std::stringstream ss;
   ss << in.rdbuf();
-  const Config cfg = test::deckFromText(ss.str());
+  const Config cfg = test::deckFromText(ss.str() + sph);
   auto solver = buildSolver<1>(cfg);
   solver.initialise();
   struct Front {
@@ -169,6 +141,16 @@ TEST(Walls, MovingStonewallDrivesTheElasticPlasticPiston) {
               solver.budgets().plasticWork, plasticWork, solver.budgets().viscousWork);
   EXPECT_NEAR(solver.budgets().plasticWork / plasticWork, 1.0, 0.05);
   EXPECT_LT(solver.budgets().plasticWork + solver.budgets().viscousWork, t.internal);
+}
+
+TEST(Walls, MovingStonewallDrivesTheElasticPlasticPiston) {
+  checkPiston("");
+}
+
+// The same with the total-Lagrangian formulation, whose stonewall is a penalty plane
+// (src/sph/total_lagrangian.cpp).
+TEST(Walls, MovingStonewallDrivesTheTotalLagrangianPiston) {
+  checkPiston("sph: {formulation: total-lagrangian}\n");
 }
 
 // A fixed (no-slip) plane: its images reflect the whole velocity, which no symmetric problem

@@ -1,0 +1,300 @@
+// SPDX-License-Identifier: Apache-2.0
+// The total-Lagrangian SPH formulation for solids (Options::totalLagrangian): Bonet & Lok 1999
+// (Comput. Methods Appl. Mech. Engrg. 180, 97, the corrected gradient), Vignjevic, Reveles &
+// Campbell 2006 (CMES 14, 181, the total-Lagrangian momentum equation), and the hourglass
+// control of Ganzenmueller 2015 (Comput. Methods Appl. Mech. Engrg. 286, 87, sect. 3).
+//
+// Kernels, neighbours and volumes V0 belong to the reference configuration X (the particles at
+// t = 0) and never change. With g_ij = grad_X W(X_i - X_j, h0) and the shape matrix
+//   M_i = sum_j V0_j (X_j - X_i) (x) g_ij,
+// the corrected gradient M_i^-1 g_ij makes the deformation gradient and its rate
+//   F_i = sum_j V0_j (x_j - x_i) (x) g_ij M_i^-1,   dF_i = sum_j V0_j (v_j - v_i) (x) g_ij M_i^-1
+// exact for every linear motion, free surfaces included. The material update gets the velocity
+// gradient L = dF F_mid^-1 (F at the middle of the step) and the density rho_0 / det F; the
+// first Piola-Kirchhoff stress P = J sigma F^-T gives the forces
+//   f_i = sum_j V0_i V0_j (P_i M_i^-1 + P_j M_j^-1) g_ij,
+// the dual of the stress power: sum_i V0_i P_i : dF_i = -sum_i v_i . f_i pair by pair, so
+// momentum and energy are conserved to round-off. No tensile instability arises (Belytschko et
+// al. 2000): the kernels do not follow the deformation.
+//
+// Hourglass control (Ganzenmueller 2015, eqs. 17-21): F_i predicts the separation of a pair,
+// F_i X_ji, where x_ji lies; the error projected on the pair,
+//   delta_ij = ((F_i + F_j) X_ij - 2 x_ij) . x_ij / |x_ij|,
+// drives the pair force f_i = 1/2 alpha M V0_i V0_j W(X_ij) / |X_ij|^2 delta_ij x_ij / |x_ij|,
+// with alpha = Options::hourglass and the modulus M = rho c^2 (Ganzenmueller: Young's modulus).
+// It acts on the modes F does not see and vanishes for every linear motion. Its work is the
+// hourglass term of the energy balance.
+//
+// Artificial viscosity: Monaghan's pair term on the current separation x_ij and velocities, with
+// the reference kernel's gradient magnitude, |g_ij| x_ij / |x_ij|; Balsara's limiter and the
+// viscosity switch apply as in the updated form.
+//
+// Boundaries: a symmetry plane is a mirror in the reference configuration (fixed images); a
+// stonewall is a penalty plane on the particles' faces, half a spacing from their centres,
+// spring k = wallPenalty rho c^2 V0 / dx^2 (E A / L of one cell), which pushes and never pulls.
+#include <omp.h>
+
+#include <Eigen/LU>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "sph/solver.hpp"
+
+namespace shatter::sph {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+template <int Dim>
+Mat<Dim> reflected(Mat<Dim> S, int axis) {
+  S.row(axis) *= -1.0;
+  S.col(axis) *= -1.0;
+  return S;
+}
+
+// A full kernel gives M = I; below this |det M| a particle has too few neighbours to correct
+// (an isolated one), and its gradient is left uncorrected.
+constexpr double kSingularShape = 1e-3;
+
+}  // namespace
+
+template <int Dim>
+void Solver<Dim>::evaluateTotalLagrangian(double time, double dt) {
+  auto t0 = Clock::now();
+  placePlanes(time);
+  if (needsRebuild())
+    rebuildNeighbours(time);
+  else
+    moveGhosts();
+  times_.neighbours += since(t0);
+
+  t0 = Clock::now();
+  referenceKinematics(dt);
+  times_.forces += since(t0);
+
+  t0 = Clock::now();
+  updateMaterials(time, dt);
+  refreshGhosts();
+  times_.material += since(t0);
+
+  t0 = Clock::now();
+  rates_.resize(p_.nReal);
+  wallForcePart_.assign(p_.nReal * static_cast<std::size_t>(nWalls_), Vec<Dim>::Zero());
+  if (options_.shearLimiter) shearLimiters();
+  if (options_.hourglass > 0)
+    referenceForces<true>();
+  else
+    referenceForces<false>();
+  wallPenalties();
+  if (anyFriction_) wallFriction(dt);
+  reduceBudgets();
+  times_.forces += since(t0);
+}
+
+template <int Dim>
+template <class F>
+void Solver<Dim>::forEachReferencePair(std::size_t i, F&& f) const {
+  for (std::size_t k = nl_.offset[i]; k < nl_.offset[i + 1]; ++k) {
+    const std::uint32_t j = nl_.index[k];
+    if (!bonded(p_.body[i], p_.body[j])) continue;
+    const Vec<Dim> X = refX_[i] - refX_[j];
+    const double h0 = 0.5 * (refH_[i] + refH_[j]);
+    const double R2 = X.squaredNorm();
+    if (R2 >= Kernel<Dim>::kSupport * Kernel<Dim>::kSupport * h0 * h0) continue;
+    const double R = std::sqrt(R2);
+    f(j, X, R, h0, kernel_.gradFactor(R, 1.0 / h0));
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::buildReference() {
+  const std::size_t n = p_.nReal, total = p_.size();
+  if (vol0Real_.size() != n) {  // the first build, at t = 0 (a resume reads them)
+    vol0Real_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) vol0Real_[i] = p_.m[i] / p_.rho[i];
+  }
+  // The lists were built from the reference positions (at t = 0, or restored from them), and the
+  // images from their sources' then.
+  refX_.assign(p_.x.begin(), p_.x.end());
+  refH_.assign(p_.h.begin(), p_.h.end());
+  refV_.resize(total);
+  std::copy(vol0Real_.begin(), vol0Real_.end(), refV_.begin());
+  for (std::size_t g = 0; g < ghostSource_.size(); ++g)
+    refV_[n + g] = refV_[ghostSource_[g]];  // an image's source precedes it
+  shapeInv_.resize(total);
+  const auto nn = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < nn; ++i) {
+    Mat<Dim> M = Mat<Dim>::Zero();
+    forEachReferencePair(i, [&](std::uint32_t j, const Vec<Dim>& X, double, double, double gf) {
+      M -= refV_[j] * gf * X * X.transpose();
+    });
+    shapeInv_[i] =
+        std::abs(M.determinant()) > kSingularShape ? Mat<Dim>(M.inverse()) : Mat<Dim>::Identity();
+  }
+  for (std::size_t g = 0; g < ghostSource_.size(); ++g)
+    shapeInv_[n + g] = reflected<Dim>(shapeInv_[ghostSource_[g]], planes_[ghostPlane_[g]].axis);
+}
+
+template <int Dim>
+void Solver<Dim>::referenceKinematics(double dt) {
+  const std::size_t n = p_.nReal, total = p_.size();
+  defGrad_.resize(total);
+  const auto nn = static_cast<std::int64_t>(n);
+  const double invDim = 1.0 / Dim;
+  std::atomic<std::int64_t> inverted{nn};  // the lowest index of an inverted particle
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < nn; ++i) {
+    Mat<Dim> Sx = Mat<Dim>::Zero(), Sv = Mat<Dim>::Zero();
+    forEachReferencePair(i, [&](std::uint32_t j, const Vec<Dim>& X, double, double, double gf) {
+      const Vec<Dim> g = refV_[j] * gf * X;
+      Sx += (p_.x[j] - p_.x[i]) * g.transpose();
+      Sv += (p_.v[j] - p_.v[i]) * g.transpose();
+    });
+    const Mat<Dim> F = Sx * shapeInv_[i], dF = Sv * shapeInv_[i];
+    const Mat<Dim> Fmid = F - 0.5 * dt * dF;
+    const double J = F.determinant(), Jmid = Fmid.determinant();
+    defGrad_[i] = F;
+    if (!(J > 0) || !(Jmid > 0)) {
+      std::int64_t seen = inverted.load();
+      while (i < seen && !inverted.compare_exchange_weak(seen, i)) {
+      }
+      continue;
+    }
+    p_.gradV[i] = dF * Fmid.inverse();
+    p_.rho[i] = p_.m[i] / (refV_[i] * J);
+    p_.h[i] = options_.hFactor * std::pow(p_.m[i] / p_.rho[i], invDim);
+  }
+  if (const std::int64_t i = inverted.load(); i < nn) {
+    std::ostringstream msg;
+    msg << "body '" << bodyNames_[p_.body[i]] << "', particle " << p_.id[i]
+        << ": the deformation gradient inverted (det F = " << defGrad_[i].determinant()
+        << ") at t = " << time_ << " s, step " << steps_ << " (position";
+    for (int d = 0; d < Dim; ++d) msg << ' ' << p_.x[i][d];
+    msg << " m): the total-Lagrangian form cannot follow this motion (a shorter step, "
+           "hourglass control, or the updated form for bodies that fragment)";
+    throw InstabilityError(msg.str());
+  }
+  for (std::size_t g = 0; g < ghostSource_.size(); ++g)
+    defGrad_[n + g] = reflected<Dim>(defGrad_[ghostSource_[g]], planes_[ghostPlane_[g]].axis);
+}
+
+template <int Dim>
+template <bool Hourglass>
+void Solver<Dim>::referenceForces() {
+  const std::size_t n = p_.nReal, total = p_.size();
+  piola_.resize(total);
+  const auto nn = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < nn; ++i) {
+    const Mat<Dim>& F = defGrad_[i];
+    const Mat<Dim> sigma = p_.state[i].sigma().template topLeftCorner<Dim, Dim>();
+    piola_[i] = refV_[i] * F.determinant() * sigma * F.inverse().transpose() * shapeInv_[i];
+  }
+  for (std::size_t g = 0; g < ghostSource_.size(); ++g)
+    piola_[n + g] = reflected<Dim>(piola_[ghostSource_[g]], planes_[ghostPlane_[g]].axis);
+
+  const double alpha = options_.alpha, beta = options_.beta;
+  const double hourglass = 0.5 * options_.hourglass;
+  const bool limit = options_.shearLimiter;
+  const bool viscositySwitch = options_.viscositySwitch;
+  const double invAlpha = alpha > 0 ? 1.0 / alpha : 0.0;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < nn; ++i) {
+    Vec<Dim> force = Vec<Dim>::Zero(), hgForce = Vec<Dim>::Zero();
+    // sum_j V0_j (v*_j - v*_i) (x) g_ij: the rate of F, uncorrected
+    Mat<Dim> Sv = Mat<Dim>::Zero();
+    double viscous = 0.0, muMax = 0.0, boundaryPower = 0.0;
+    const double Vi = refV_[i];
+    forEachReferencePair(i, [&](std::uint32_t j, const Vec<Dim>& X, double R, double h0,
+                                double gradFactor) {
+      const Vec<Dim> g = gradFactor * X;
+      const double Vj = refV_[j];
+      const Vec<Dim> vij = p_.vStar[i] - p_.vStar[j];
+      Vec<Dim> f = (Vj * piola_[i] + Vi * piola_[j]) * g;
+      Sv -= Vj * vij * g.transpose();
+      const Vec<Dim> xij = p_.x[i] - p_.x[j];
+      const double r2 = xij.squaredNorm();
+      const double vx = vij.dot(xij);
+      double visc = 0.0, alongPair = 0.0;  // Pi_ij; |g_ij| / |x_ij|
+      if (r2 > 0) alongPair = gradFactor * R / std::sqrt(r2);
+      if (vx < 0) {
+        const double hij = 0.5 * (p_.h[i] + p_.h[j]);
+        const double mu = hij * vx / (r2 + 0.01 * hij * hij);
+        const double cbar = 0.5 * (p_.cs[i] + p_.cs[j]);
+        const double rhobar = 0.5 * (p_.rho[i] + p_.rho[j]);
+        visc = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+        if (limit) visc *= 0.5 * (limiter_[i] + limiter_[j]);
+        if (viscositySwitch) visc *= 0.5 * (p_.alpha[i] + p_.alpha[j]) * invAlpha;
+        f -= p_.m[i] * p_.m[j] * visc * alongPair * xij;
+        viscous += 0.5 * p_.m[j] * visc * alongPair * vx;
+        muMax = std::max(muMax, -mu);
+      }
+      if constexpr (Hourglass) {
+        if (r2 > 0) {
+          const double r = std::sqrt(r2);
+          const double delta = ((defGrad_[i] + defGrad_[j]) * X - 2.0 * xij).dot(xij) / r;
+          const double modulus =
+              0.5 * (p_.rho[i] * p_.cs[i] * p_.cs[i] + p_.rho[j] * p_.cs[j] * p_.cs[j]);
+          hgForce +=
+              (hourglass * modulus * Vi * Vj * kernel_.value(R, h0) / (R * R) * delta / r) * xij;
+        }
+      }
+      force += f;
+      if (j >= n) {  // an image: its share of the pair's power is not paid back
+        boundaryPower +=
+            Vi * p_.vStar[i].dot(piola_[j] * g) + Vj * p_.vStar[j].dot(piola_[i] * g) -
+            0.5 * p_.m[i] * p_.m[j] * visc * alongPair * (p_.vStar[i] + p_.vStar[j]).dot(xij);
+      }
+    });
+    const double invM = 1.0 / p_.m[i];
+    p_.a[i] = invM * (force + hgForce);
+    // de_i = V0_i P_i : dF_i / m_i, the dual of the stress forces, plus the viscous heating.
+    p_.de[i] = invM * (piola_[i].cwiseProduct(Sv)).sum() + viscous;
+    p_.muMax[i] = muMax;
+    rates_[i].boundary = invM * boundaryPower;
+    rates_[i].viscous = viscous;
+    rates_[i].artificial = 0.0;
+    rates_[i].hourglass = invM * hgForce.dot(p_.vStar[i]);
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::wallPenalties() {
+  const auto nn = static_cast<std::int64_t>(p_.nReal);
+  const auto w = static_cast<std::size_t>(nWalls_);
+  for (std::size_t k = 0; k < planes_.size(); ++k) {
+    const MirrorPlane& pl = planes_[k];
+    if (!pl.stonewall) continue;
+    const double at = planeAt_[k];
+    const double penalty = options_.wallPenalty;
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < nn; ++i) {
+      const double dx = p_.spacing[i];
+      const double gap = pl.side * (p_.x[i][pl.axis] - at) - 0.5 * dx;
+      if (gap >= 0) continue;
+      const double stiffness = penalty * p_.rho[i] * p_.cs[i] * p_.cs[i] * refV_[i] / (dx * dx);
+      const double push = -stiffness * gap / p_.m[i];  // / m_i, > 0
+      p_.a[i][pl.axis] += pl.side * push;
+      wallForcePart_[static_cast<std::size_t>(i) * w + wallSlot_[k]][pl.axis] += pl.side * push;
+      rates_[i].boundary += pl.side * push * p_.vStar[i][pl.axis];
+    }
+  }
+}
+
+template void Solver<1>::evaluateTotalLagrangian(double, double);
+template void Solver<2>::evaluateTotalLagrangian(double, double);
+template void Solver<3>::evaluateTotalLagrangian(double, double);
+template void Solver<1>::buildReference();
+template void Solver<2>::buildReference();
+template void Solver<3>::buildReference();
+
+}  // namespace shatter::sph
