@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Penalty contact of the FEM solver (fem/solver.hpp): node to surface between bodies.
+// Penalty contact of the FEM solver (fem/solver.hpp): node to surface, between bodies and
+// within one (self-contact).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -80,8 +81,10 @@ void Solver<Dim>::refreshSurface() {
       if (n >= 0) surfaceNode_[n] = 1;
   }
   surfaceNodes_.clear();
-  for (std::size_t n = 0; n < x_.size(); ++n)
+  for (std::size_t n = 0; n < x_.size(); ++n) {
     if (surfaceNode_[n]) surfaceNodes_.push_back(static_cast<std::int32_t>(n));
+    if (!initialSurface_.empty()) exposed_[n] = surfaceNode_[n] && !initialSurface_[n];
+  }
   surfaceDirty_ = false;
 }
 
@@ -110,7 +113,23 @@ void Solver<Dim>::findContacts(double dt) {
     cellTris_[k] = {cellKey(ck[0], ck[1], ck[2]), static_cast<std::int32_t>(k)};
   }
   std::sort(cellTris_.begin(), cellTris_.end());
+  // Each facet's unit normal, once per step (not once per node that looks at it).
+  const auto nt = static_cast<std::int64_t>(surfaceTri_.size());
+  facetNormal_.resize(surfaceTri_.size()), facetMeasure_.resize(surfaceTri_.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < nt; ++k) {
+    const auto& t = surfaceTri_[k];
+    V normal;
+    if constexpr (Dim == 3)
+      normal = facetNormal(x_[t[0]], x_[t[1]], x_[t[2]]);
+    else
+      normal = facetNormal(x_[t[0]], x_[t[1]]);
+    const double measure = normal.norm();
+    facetMeasure_[k] = measure > 0 ? measure : 0.0;
+    facetNormal_[k] = measure > 0 ? V(normal / measure) : V::Zero();
+  }
   const auto ns = static_cast<std::int64_t>(surfaceNodes_.size());
+  const bool selfAll = options_.selfContact == SelfContact::All;
   nodeContact_.assign(surfaceNodes_.size(), Contact{});
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < ns; ++k) {
@@ -128,16 +147,22 @@ void Solver<Dim>::findContacts(double dt) {
                                      std::pair<std::uint64_t, std::int32_t>{key, -1});
           for (; it != cellTris_.end() && it->first == key; ++it) {
             const auto& t = surfaceTri_[it->second];
-            if (nodeBody_[t[0]] == nodeBody_[n]) continue;  // no self-contact yet
+            // Self-contact: not with a face the node belongs to, and only within the face (no
+            // symmetry-plane extension below): a node beside its own body's faces lies in their
+            // planes, or behind them only where the surface turns a corner, off the face.
+            const bool self = nodeBody_[t[0]] == nodeBody_[n];
+            if (self) {
+              if (!selfContact_[nodeBody_[n]] || std::find(t.begin(), t.end(), n) != t.end())
+                continue;
+              // Eroding: the node or the face was exposed by erosion.
+              if (!selfAll && !exposed_[n] &&
+                  std::none_of(t.begin(), t.end(), [&](int a) { return exposed_[a] != 0; }))
+                continue;
+            }
             const V& a = x_[t[0]];
-            V normal;
-            if constexpr (Dim == 3)
-              normal = facetNormal(a, x_[t[1]], x_[t[2]]);
-            else
-              normal = facetNormal(a, x_[t[1]]);
-            const double twiceArea = normal.norm();
+            const double twiceArea = facetMeasure_[it->second];
             if (!(twiceArea > 0)) continue;
-            normal /= twiceArea;
+            const V& normal = facetNormal_[it->second];
             const double d = (p - a).dot(normal);  // < 0: behind the face, inside its body
             if (!(d < 0) || -d > depthMax || -d >= bestDepth) continue;
             // The node must have come through this face: at the start of the step it was in
@@ -163,7 +188,7 @@ void Solver<Dim>::findContacts(double dt) {
               // Outside the facet. A node on a symmetry plane (or the axis) whose projection
               // crosses that plane past an edge of the facet lying on it is on the mirror image
               // of the facet: the weights are clamped to the edge.
-              if (!constraint_[n] || (w.array() < -1.0).any()) continue;
+              if (self || !constraint_[n] || (w.array() < -1.0).any()) continue;
               std::uint8_t shared = constraint_[n];
               for (int j = 0; j < kT; ++j)
                 if (w[j] >= kTol) shared &= constraint_[t[j]];
@@ -183,7 +208,7 @@ void Solver<Dim>::findContacts(double dt) {
   // Forces in node order (a fixed order on any number of threads).
   std::swap(fContact_, fContactOld_);
   std::fill(fContact_.begin(), fContact_.end(), V::Zero());
-  contacts_ = 0;
+  contacts_ = selfContacts_ = 0;
   // Gershgorin row sums of the springs' stiffness: a contact k (1, -w_a, -w_b, -w_c) (x) (...)
   // adds 2 k to its node's row and 2 k w to each face node's (sum w = 1); the time step uses them.
   std::fill(contactRow_.begin(), contactRow_.end(), 0.0);
@@ -217,6 +242,7 @@ void Solver<Dim>::findContacts(double dt) {
       contactRow_[t[j]] += 2 * k * c.weight[j];
     }
     ++contacts_;
+    if (nodeBody_[t[0]] == nodeBody_[c.node]) ++selfContacts_;
   }
 }
 

@@ -5,6 +5,7 @@
 namespace shatter::fem {
 
 enum class Hourglass { Viscous, Stiffness };
+enum class SelfContact { Eroding, All, None };
 
 struct Options {
   // Flanagan-Belytschko (1981) hourglass control of one-point hex8 elements: a force against the
@@ -21,6 +22,11 @@ struct Options {
   double contactPenalty = 1.0;
   // Coulomb friction coefficient between bodies (fem/solver.hpp).
   double contactFriction = 0.0;
+  // Self-contact: a body's surface nodes against its own surface faces, except the faces a node
+  // belongs to (fem/contact.cpp). Eroding: in the bodies whose materials erode, between what
+  // erosion exposed (a node or a face not on the surface before) and the rest of the surface.
+  // All: every surface node and face of every body.
+  SelfContact selfContact = SelfContact::Eroding;
   double cfl = 0.9;
   // 2D only: the meridian plane (r, z) of a body of revolution (`dimension: axisymmetric`, not a
   // key of the `fem:` block).

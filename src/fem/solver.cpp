@@ -109,7 +109,19 @@ void Solver<Dim>::finalise(std::int64_t firstId) {
   std::vector<std::int32_t> bodies(nodeBody_.begin(), nodeBody_.end());
   std::sort(bodies.begin(), bodies.end());
   contactActive_ = std::unique(bodies.begin(), bodies.end()) - bodies.begin() > 1;
+  selfContact_.assign(bodyNames_.size(), options_.selfContact == SelfContact::All);
+  if (options_.selfContact == SelfContact::Eroding)
+    for (std::size_t e = 0; e < ne; ++e)
+      if (materials_[material_[e]].erosion.any()) selfContact_[body_[e]] = 1;
+  for (const std::uint8_t self : selfContact_) contactActive_ = contactActive_ || self;
   surfaceNode_.assign(nn, 0);
+  // The surface before any erosion: self-contact in eroding bodies starts from what erosion
+  // exposes (the same on a resumed run, whose elements are restored later).
+  exposed_.assign(nn, 0);
+  if (contactActive_) {
+    refreshSurface();
+    initialSurface_ = surfaceNode_;
+  }
   fContact_.assign(nn, V::Zero()), fContactOld_.assign(nn, V::Zero());
   dx_.assign(nn, V::Zero());
   contactStiffness_.assign(nn, 0.0), contactRow_.assign(nn, 0.0), previousDepth_.assign(nn, 0.0);
@@ -692,6 +704,8 @@ std::vector<std::pair<std::string, double>> Solver<Dim>::history() const {
       {"eroded_elements", count},
       {"eroded_energy_" + eunit, turn * energy},
       {"contacts", static_cast<double>(contacts_)}};
+  if (std::find(selfContact_.begin(), selfContact_.end(), 1) != selfContact_.end())
+    h.emplace_back("self_contacts", static_cast<double>(selfContacts_));
   for (std::size_t w = 0; w < walls_.size(); ++w)
     h.emplace_back(walls_[w].name + "_force_" + unit, turn * wallForceNow_[w]);
   return h;

@@ -198,23 +198,28 @@ class Solver final : public BodySolver<Dim> {
     V weight, normal;  // barycentric weights of the projection on the facet; its unit normal
     double depth = 0;  // m
   };
-  bool contactActive_ = false;  // two or more bodies
-  bool surfaceDirty_ = true;    // an element eroded since the surface was made
-  double maxSize_ = 0;          // the largest element size, m
+  bool contactActive_ = false;             // two or more bodies, or self-contact
+  std::vector<std::uint8_t> selfContact_;  // per body: 1 if in contact with itself
+  // Per node: on the surface before any erosion; on the surface now but not then (exposed).
+  std::vector<std::uint8_t> initialSurface_, exposed_;
+  bool surfaceDirty_ = true;  // an element eroded since the surface was made
+  double maxSize_ = 0;        // the largest element size, m
   std::vector<std::array<int, kFacetNodes == 4 ? 3 : 2>> surfaceTri_;
   std::vector<std::uint8_t> surfaceNode_;
   std::vector<std::int32_t> surfaceNodes_;
   std::vector<std::pair<std::uint64_t, std::int32_t>> cellTris_;
+  std::vector<V> facetNormal_;        // unit outward normal of each surface facet, this step
+  std::vector<double> facetMeasure_;  // twice its area (3D) or its length (2D); 0 if degenerate
   std::vector<Contact> nodeContact_;
   std::vector<V> fContact_, fContactOld_, dx_;  // contact forces now and before; dt v
   std::vector<double> contactStiffness_;        // contact_penalty E h per node, N/m
   // Per body: the factor min(1, E of the stiffest other body / its own E) on its nodes' springs
   // against other bodies (walls use contactStiffness_ as it is).
   std::vector<double> contactSoftening_;
-  std::vector<double> contactRow_;     // Gershgorin row sum of the contacts, N/m
-  std::vector<double> previousDepth_;  // each node's contact depth last step, m
-  double contactWork_ = 0;             // work done on the contact springs, J
-  std::size_t contacts_ = 0;
+  std::vector<double> contactRow_;               // Gershgorin row sum of the contacts, N/m
+  std::vector<double> previousDepth_;            // each node's contact depth last step, m
+  double contactWork_ = 0;                       // work done on the contact springs, J
+  std::size_t contacts_ = 0, selfContacts_ = 0;  // of them, a node on its own body's face
 
   // Stonewalls.
   struct Wall {

@@ -4,10 +4,11 @@
 namespace shatter {
 
 void readFemOptions(const YamlReader& r, const YAML::Node& n, fem::Options& o) {
-  r.allowKeys(n,
-              {"hourglass", "hourglass_coefficient", "bulk_viscosity_quadratic",
-               "bulk_viscosity_linear", "contact_penalty", "contact_friction", "cfl"},
-              "fem");
+  r.allowKeys(
+      n,
+      {"hourglass", "hourglass_coefficient", "bulk_viscosity_quadratic", "bulk_viscosity_linear",
+       "contact_penalty", "contact_friction", "self_contact", "cfl"},
+      "fem");
   if (const YAML::Node h = n["hourglass"]) {
     const std::string type = r.text(h, "hourglass");
     if (type == "viscous")
@@ -29,6 +30,17 @@ void readFemOptions(const YamlReader& r, const YAML::Node& n, fem::Options& o) {
       r.quantity(n, "contact_penalty", dim::none, Range{0.01, 100.0}, o.contactPenalty);
   o.contactFriction =
       r.quantity(n, "contact_friction", dim::none, Range{0.0, 10.0}, o.contactFriction);
+  if (const YAML::Node sc = n["self_contact"]) {
+    const std::string type = r.text(sc, "self_contact");
+    if (type == "eroding")
+      o.selfContact = fem::SelfContact::Eroding;
+    else if (type == "all")
+      o.selfContact = fem::SelfContact::All;
+    else if (type == "none")
+      o.selfContact = fem::SelfContact::None;
+    else
+      r.fail(sc, "unknown self_contact '" + type + "' (known: eroding, all, none)");
+  }
   o.cfl = r.quantity(n, "cfl", dim::none, Range{0.0, 1.0, true, false}, o.cfl);
 }
 

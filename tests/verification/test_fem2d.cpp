@@ -274,50 +274,92 @@ TEST(Fem2d, AxisymmetricThinRodCarriesTheBarSpeed) {
 // node-to-segment contact and rebound: momentum to round-off, energy within 1 % at
 // contact_penalty 0.1 (the onset error of a penalty contact, as in 3D); the same in axisymmetric
 // geometry (two cylinders meeting on the axis), where the axial momentum is conserved.
-void twoBlocks(bool axisymmetric) {
+struct BlockImpact {
+  double most = 0, worstMomentum = 0, worstEnergy = 0;
+  double v[2] = {0, 0};  // final mean velocities of the lower and the upper block, m/s
+};
+
+// `oneBody`: both blocks are pieces of one body, which meet only through its self-contact.
+BlockImpact blockImpact(bool axisymmetric, bool oneBody = false,
+                        SelfContact self = SelfContact::Eroding) {
   const double size = 0.5e-3, v0 = 20;
   Options o;
   o.linearViscosity = o.quadraticViscosity = 0;
   o.contactPenalty = 0.1;
   o.axisymmetric = axisymmetric;
+  o.selfContact = self;
   Solver<2> s(o, {elastic(2700, 70e9, 0.33), elastic(2700, 70e9, 0.33)}, {"lower", "upper"});
   // The upper block is narrower and shifted: its corners land on the lower block's face.
-  s.addBody(rectangleMesh(Vec2(0, -6e-3), Vec2(4e-3, -0.05e-3), size), 0, 0, Vec2(0, v0), 0, size);
-  s.addBody(rectangleMesh(Vec2(0, 0.05e-3), Vec2(2.75e-3, 6.05e-3), size), 1, 1, Vec2(0, -v0), 0,
-            size);
+  const auto lower = rectangleMesh(Vec2(0, -6e-3), Vec2(4e-3, -0.05e-3), size);
+  s.addBody(lower, 0, 0, Vec2(0, v0), 0, size);
+  s.addBody(rectangleMesh(Vec2(0, 0.05e-3), Vec2(2.75e-3, 6.05e-3), size), oneBody ? 0 : 1, 1,
+            Vec2(0, -v0), 0, size);
   if (axisymmetric) s.addPlane(0, 0.0, false);
   s.finalise(0);
   s.initialise();
   const EnergyTerms e0 = s.energy();
-  double t = 0, worstEnergy = 0, worstMomentum = 0, most = 0;
+  BlockImpact out;
+  double t = 0;
   while (t < 6e-6) {
     step(s, t, s.stableStep());
     const EnergyTerms e = s.energy();
-    worstMomentum = std::max(worstMomentum, (e.momentum - e0.momentum).norm() / e0.momentumScale);
-    worstEnergy = std::max(worstEnergy, std::abs(e.total() - e0.total()) / e0.total());
+    out.worstMomentum =
+        std::max(out.worstMomentum, (e.momentum - e0.momentum).norm() / e0.momentumScale);
+    out.worstEnergy = std::max(out.worstEnergy, std::abs(e.total() - e0.total()) / e0.total());
     for (const auto& [name, value] : s.history())
-      if (name == "contacts") most = std::max(most, value);
+      if (name == "contacts") out.most = std::max(out.most, value);
   }
   double p[2] = {0, 0}, m[2] = {0, 0};
   for (std::size_t n = 0; n < s.nodeCount(); ++n) {
-    const int b = s.points().body(n);
+    const int b = n < lower.nodes.size() ? 0 : 1;
     p[b] += s.points().m(n) * s.velocities()[n].y(), m[b] += s.points().m(n);
   }
+  out.v[0] = p[0] / m[0], out.v[1] = p[1] / m[1];
+  return out;
+}
+
+void twoBlocks(bool axisymmetric) {
+  const BlockImpact r = blockImpact(axisymmetric);
   std::printf(
       "%s two-block impact: up to %.0f contacts, momentum error %.1e, energy error %.2e, final "
-      "velocities %.2f and %.2f m/s (from %+.0f, %+.0f)\n",
-      axisymmetric ? "axisymmetric" : "plane-strain", most, worstMomentum, worstEnergy, p[0] / m[0],
-      p[1] / m[1], v0, -v0);
-  EXPECT_GT(most, 0);
-  EXPECT_LT(worstMomentum, 1e-12);
-  EXPECT_LT(worstEnergy, 0.01);
-  EXPECT_LT(p[0], 0);  // both rebounded
-  EXPECT_GT(p[1], 0);
+      "velocities %.2f and %.2f m/s (from +20, -20)\n",
+      axisymmetric ? "axisymmetric" : "plane-strain", r.most, r.worstMomentum, r.worstEnergy,
+      r.v[0], r.v[1]);
+  EXPECT_GT(r.most, 0);
+  EXPECT_LT(r.worstMomentum, 1e-12);
+  EXPECT_LT(r.worstEnergy, 0.01);
+  EXPECT_LT(r.v[0], 0);  // both rebounded
+  EXPECT_GT(r.v[1], 0);
 }
 
 TEST(Fem2d, ContactBetweenTwoBodiesConservesMomentumAndEnergy) {
   twoBlocks(false);
   twoBlocks(true);
+}
+
+// Self-contact: the same two blocks as two pieces of one body. With self_contact: all they meet
+// and rebound exactly as two bodies do (the same contacts, so the same velocities to round-off);
+// with none they pass through each other. The default (eroding) leaves this elastic body
+// without self-contact.
+TEST(Fem2d, SelfContactKeepsTwoPiecesOfOneBodyApart) {
+  const BlockImpact bodies = blockImpact(false);
+  const BlockImpact self = blockImpact(false, true, SelfContact::All);
+  const BlockImpact none = blockImpact(false, true, SelfContact::None);
+  const BlockImpact byDefault = blockImpact(false, true);
+  std::printf(
+      "one body in two pieces, self-contact: up to %.0f contacts, momentum %.1e, energy %.2e, "
+      "final velocities %.3f / %.3f m/s (two bodies: %.3f / %.3f); without: %.2f / %.2f m/s\n",
+      self.most, self.worstMomentum, self.worstEnergy, self.v[0], self.v[1], bodies.v[0],
+      bodies.v[1], none.v[0], none.v[1]);
+  EXPECT_EQ(self.most, bodies.most);
+  EXPECT_NEAR(self.v[0], bodies.v[0], 1e-9);
+  EXPECT_NEAR(self.v[1], bodies.v[1], 1e-9);
+  EXPECT_LT(self.worstMomentum, 1e-12);
+  EXPECT_LT(self.worstEnergy, 0.01);
+  EXPECT_EQ(none.most, 0);
+  EXPECT_GT(none.v[0], 19.0);  // through each other, undisturbed
+  EXPECT_LT(none.v[1], -19.0);
+  EXPECT_EQ(byDefault.most, 0);
 }
 
 // An elastic steel bar (radius 2 mm, 16 mm long) at 10 m/s onto a frictionless stonewall, as a
