@@ -93,11 +93,7 @@ void checkRadius(const YamlReader& r, const YAML::Node& body, const ShapeSpec& s
 // What the total-Lagrangian SPH form supports: its particles keep their reference neighbours,
 // so two SPH bodies meet only where they are bonded (one continuum), and a boundary is a mirror
 // in the reference configuration (a symmetry plane) or a penalty plane (a stonewall).
-void checkTotalLagrangian(const YamlReader& r, const YAML::Node& at, const Config& cfg) {
-  if (cfg.axisymmetric)
-    r.fail(at,
-           "formulation: total-lagrangian runs in 1D, 2D (plane strain) and 3D, not yet in "
-           "axisymmetric geometry");
+void checkTotalLagrangian(const Config& cfg) {
   for (const auto& b : cfg.boundaries)
     if (b.type == BoundaryType::Fixed)
       throw InputError(
@@ -457,7 +453,7 @@ Config readDeck(const std::string& path) {
           throw InputError("a stonewall acts on SPH and FEM bodies; body '" + b.name +
                                "' is solver fdem (use a roller or a fixed plane)",
                            bc.where);
-  if (cfg.sph.totalLagrangian) checkTotalLagrangian(r, root["sph"]["formulation"], cfg);
+  if (cfg.sph.totalLagrangian) checkTotalLagrangian(cfg);
   if (const auto gs = root["gauges"]) {
     if (!gs.IsMap()) r.fail(gs, "gauges must be a map of named gauges");
     for (const auto& kv : gs) {

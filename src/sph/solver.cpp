@@ -463,7 +463,12 @@ void Solver<Dim>::updateMaterials(double time, double dt) {
     const Mat<Dim>& L = p_.gradV[i];
     PointKinematics k;
     // One predictable branch per point (not per pair): the axisymmetric hoop rate.
-    if (axi) {
+    if (axi && totalLagrangian) {
+      // The hoop rate v_r / r at the middle of the step; rho and h were set with F.
+      const Mat<2> L2 = L.template topLeftCorner<2, 2>();
+      k.D = axisymmetricRateOfDeformation(L2, p_.v[i][0], hoopMid_[i]);
+      k.W = axisymmetricSpin(L2);
+    } else if (axi) {
       const Mat<2> L2 = L.template topLeftCorner<2, 2>();
       // A real particle pushed across the axis keeps the mirrored physics: signed radius.
       // The hoop rate kappa v_r / r is the dual of the hoop force kappa sigma_thth / (rho r).
@@ -794,7 +799,8 @@ std::size_t Solver<Dim>::memoryBytes() const {
   add(hoopR_), add(hoopStress_), add(kappa_);
   bytes += cells_.memoryBytes();
   add(ghostSource_), add(ghostPlane_), add(rates_), add(wallForcePart_), add(limiter_);
-  add(vol0Real_), add(refX_), add(refV_), add(refH_), add(shapeInv_), add(defGrad_), add(piola_);
+  add(vol0Real_), add(refX_), add(refV_), add(refW_), add(refH_), add(shapeInv_), add(defGrad_);
+  add(piola_), add(hoopStretch_), add(hoopMid_), add(hoopForce_);
   return bytes;
 }
 

@@ -284,8 +284,13 @@ class Solver {
   // and smoothing length; the inverse shape matrix M^-1 (symmetric); the deformation gradient F;
   // V0 P M^-1 with P = J sigma F^-T the first Piola-Kirchhoff stress.
   std::vector<double> vol0Real_;
+  // refW_: the weight of a neighbour in the reference gradient sums: its volume, or in an
+  // axisymmetric run its area in the (r, z) plane, V0 / R.
   std::vector<Vec<Dim>> refX_;
-  std::vector<double> refV_, refH_;
+  std::vector<double> refV_, refW_, refH_;
+  // Axisymmetric, per real particle: the hoop stretch r / R at the end of the step, the radius
+  // at its middle, and V0 P_thth / R, the hoop force.
+  std::vector<double> hoopStretch_, hoopMid_, hoopForce_;
   std::vector<Mat<Dim>> shapeInv_, defGrad_, piola_;
   double time_ = 0, dt_ = 0;
   double dtReference_ = 0;  // stable step at the start, for the collapse check

@@ -29,6 +29,14 @@
 // the reference kernel's gradient magnitude, |g_ij| x_ij / |x_ij|; Balsara's limiter and the
 // viscosity switch apply as in the updated form.
 //
+// Axisymmetric geometry ((r, z) = (x[0], x[1]), masses per radian, m = rho_0 V0 with
+// V0 = R A0): the gradient sums weigh each neighbour by its reference area A0 = V0 / R (the
+// planar kernel in the meridian plane), F gains the hoop stretch F_thth = r / R (exact), so
+// J = det F_rz r / R, and the hoop stress does the work V0 P_thth dF_thth with
+// P_thth = J sigma_thth / F_thth and dF_thth = v_r / R: its force on the radial motion is
+// -V0 P_thth / R, and the pair forces become f_i = sum_j (A0_j B_i + A0_i B_j) g_ij with
+// B = V0 P M^-1. The axis is a mirror plane like any symmetry plane.
+//
 // Boundaries: a symmetry plane is a mirror in the reference configuration (fixed images); a
 // stonewall is a penalty plane on the particles' faces, half a spacing from their centres,
 // spring k = wallPenalty rho c^2 V0 / dx^2 (E A / L of one cell), which pushes and never pulls.
@@ -42,6 +50,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "geometry/axisymmetric.hpp"
 #include "sph/solver.hpp"
 
 namespace shatter::sph {
@@ -125,17 +134,21 @@ void Solver<Dim>::buildReference() {
   // images from their sources' then.
   refX_.assign(p_.x.begin(), p_.x.end());
   refH_.assign(p_.h.begin(), p_.h.end());
-  refV_.resize(total);
+  refV_.resize(total), refW_.resize(total);
   std::copy(vol0Real_.begin(), vol0Real_.end(), refV_.begin());
-  for (std::size_t g = 0; g < ghostSource_.size(); ++g)
+  for (std::size_t i = 0; i < n; ++i)
+    refW_[i] = options_.axisymmetric ? refV_[i] / refX_[i][0] : refV_[i];
+  for (std::size_t g = 0; g < ghostSource_.size(); ++g) {
     refV_[n + g] = refV_[ghostSource_[g]];  // an image's source precedes it
+    refW_[n + g] = refW_[ghostSource_[g]];
+  }
   shapeInv_.resize(total);
   const auto nn = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < nn; ++i) {
     Mat<Dim> M = Mat<Dim>::Zero();
     forEachReferencePair(i, [&](std::uint32_t j, const Vec<Dim>& X, double, double, double gf) {
-      M -= refV_[j] * gf * X * X.transpose();
+      M -= refW_[j] * gf * X * X.transpose();
     });
     shapeInv_[i] =
         std::abs(M.determinant()) > kSingularShape ? Mat<Dim>(M.inverse()) : Mat<Dim>::Identity();
@@ -151,17 +164,28 @@ void Solver<Dim>::referenceKinematics(double dt) {
   const auto nn = static_cast<std::int64_t>(n);
   const double invDim = 1.0 / Dim;
   std::atomic<std::int64_t> inverted{nn};  // the lowest index of an inverted particle
+  const bool axi = options_.axisymmetric;
+  if (axi) {
+    hoopStretch_.resize(n), hoopMid_.resize(n), kappa_.assign(n, 1.0);
+    hoopR_.resize(total);  // for div v (the viscosity switch, Balsara's limiter)
+  }
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < nn; ++i) {
     Mat<Dim> Sx = Mat<Dim>::Zero(), Sv = Mat<Dim>::Zero();
     forEachReferencePair(i, [&](std::uint32_t j, const Vec<Dim>& X, double, double, double gf) {
-      const Vec<Dim> g = refV_[j] * gf * X;
+      const Vec<Dim> g = refW_[j] * gf * X;
       Sx += (p_.x[j] - p_.x[i]) * g.transpose();
       Sv += (p_.v[j] - p_.v[i]) * g.transpose();
     });
     const Mat<Dim> F = Sx * shapeInv_[i], dF = Sv * shapeInv_[i];
     const Mat<Dim> Fmid = F - 0.5 * dt * dF;
-    const double J = F.determinant(), Jmid = Fmid.determinant();
+    double J = F.determinant(), Jmid = Fmid.determinant();
+    const double planarJ = J;  // the (r, z) block's: the area ratio
+    if (axi) {                 // the hoop stretch r / R
+      const double R = refX_[i][0], r = p_.x[i][0], rMid = r - 0.5 * dt * p_.v[i][0];
+      hoopStretch_[i] = r / R, hoopMid_[i] = rMid;
+      J *= r / R, Jmid *= rMid / R;
+    }
     defGrad_[i] = F;
     if (!(J > 0) || !(Jmid > 0)) {
       std::int64_t seen = inverted.load();
@@ -171,7 +195,8 @@ void Solver<Dim>::referenceKinematics(double dt) {
     }
     p_.gradV[i] = dF * Fmid.inverse();
     p_.rho[i] = p_.m[i] / (refV_[i] * J);
-    p_.h[i] = options_.hFactor * std::pow(p_.m[i] / p_.rho[i], invDim);
+    // The current spacing: the reference cell's volume (area, axisymmetric) times its stretch.
+    p_.h[i] = options_.hFactor * std::pow(refW_[i] * planarJ, invDim);
   }
   if (const std::int64_t i = inverted.load(); i < nn) {
     std::ostringstream msg;
@@ -185,19 +210,32 @@ void Solver<Dim>::referenceKinematics(double dt) {
   }
   for (std::size_t g = 0; g < ghostSource_.size(); ++g)
     defGrad_[n + g] = reflected<Dim>(defGrad_[ghostSource_[g]], planes_[ghostPlane_[g]].axis);
+  if (axi) {
+    const double floor = 0.25 / options_.hFactor;
+    for (std::size_t i = 0; i < total; ++i) hoopR_[i] = hoopRadius(p_.x[i][0], floor * p_.h[i]);
+  }
 }
 
 template <int Dim>
 template <bool Hourglass>
 void Solver<Dim>::referenceForces() {
   const std::size_t n = p_.nReal, total = p_.size();
+  const bool axi = options_.axisymmetric;
   piola_.resize(total);
+  if (axi) hoopForce_.resize(n);
   const auto nn = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < nn; ++i) {
     const Mat<Dim>& F = defGrad_[i];
-    const Mat<Dim> sigma = p_.state[i].sigma().template topLeftCorner<Dim, Dim>();
-    piola_[i] = refV_[i] * F.determinant() * sigma * F.inverse().transpose() * shapeInv_[i];
+    const Mat3 sigma3 = p_.state[i].sigma();
+    const Mat<Dim> sigma = sigma3.template topLeftCorner<Dim, Dim>();
+    double J = F.determinant();
+    if (axi) {
+      // P_thth = J sigma_thth / F_thth; its force on the radial motion is -V0 P_thth / R.
+      J *= hoopStretch_[i];
+      hoopForce_[i] = refV_[i] * J * sigma3(2, 2) / hoopStretch_[i] / refX_[i][0];
+    }
+    piola_[i] = refV_[i] * J * sigma * F.inverse().transpose() * shapeInv_[i];
   }
   for (std::size_t g = 0; g < ghostSource_.size(); ++g)
     piola_[n + g] = reflected<Dim>(piola_[ghostSource_[g]], planes_[ghostPlane_[g]].axis);
@@ -213,14 +251,14 @@ void Solver<Dim>::referenceForces() {
     // sum_j V0_j (v*_j - v*_i) (x) g_ij: the rate of F, uncorrected
     Mat<Dim> Sv = Mat<Dim>::Zero();
     double viscous = 0.0, muMax = 0.0, boundaryPower = 0.0;
-    const double Vi = refV_[i];
+    const double Wi = refW_[i];
     forEachReferencePair(i, [&](std::uint32_t j, const Vec<Dim>& X, double R, double h0,
                                 double gradFactor) {
       const Vec<Dim> g = gradFactor * X;
-      const double Vj = refV_[j];
+      const double Wj = refW_[j];
       const Vec<Dim> vij = p_.vStar[i] - p_.vStar[j];
-      Vec<Dim> f = (Vj * piola_[i] + Vi * piola_[j]) * g;
-      Sv -= Vj * vij * g.transpose();
+      Vec<Dim> f = (Wj * piola_[i] + Wi * piola_[j]) * g;
+      Sv -= Wj * vij * g.transpose();
       const Vec<Dim> xij = p_.x[i] - p_.x[j];
       const double r2 = xij.squaredNorm();
       const double vx = vij.dot(xij);
@@ -230,8 +268,11 @@ void Solver<Dim>::referenceForces() {
         const double hij = 0.5 * (p_.h[i] + p_.h[j]);
         const double mu = hij * vx / (r2 + 0.01 * hij * hij);
         const double cbar = 0.5 * (p_.cs[i] + p_.cs[j]);
-        const double rhobar = 0.5 * (p_.rho[i] + p_.rho[j]);
-        visc = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+        double viscosityScale = 0.5 * (p_.rho[i] + p_.rho[j]);
+        if (axi)
+          viscosityScale *= 0.5 * (hoopR_[i] + hoopR_[j]);  // per radian, as in the
+                                                            // updated form
+        visc = (-alpha * cbar * mu + beta * mu * mu) / viscosityScale;
         if (limit) visc *= 0.5 * (limiter_[i] + limiter_[j]);
         if (viscositySwitch) visc *= 0.5 * (p_.alpha[i] + p_.alpha[j]) * invAlpha;
         f -= p_.m[i] * p_.m[j] * visc * alongPair * xij;
@@ -244,21 +285,29 @@ void Solver<Dim>::referenceForces() {
           const double delta = ((defGrad_[i] + defGrad_[j]) * X - 2.0 * xij).dot(xij) / r;
           const double modulus =
               0.5 * (p_.rho[i] * p_.cs[i] * p_.cs[i] + p_.rho[j] * p_.cs[j] * p_.cs[j]);
+          // The pair's volumes: V0_i V0_j, or per radian W_i W_j times their mean radius.
+          const double volumes =
+              axi ? Wi * Wj * 0.5 * (std::abs(refX_[i][0]) + std::abs(refX_[j][0])) : Wi * Wj;
           hgForce +=
-              (hourglass * modulus * Vi * Vj * kernel_.value(R, h0) / (R * R) * delta / r) * xij;
+              (hourglass * modulus * volumes * kernel_.value(R, h0) / (R * R) * delta / r) * xij;
         }
       }
       force += f;
       if (j >= n) {  // an image: its share of the pair's power is not paid back
         boundaryPower +=
-            Vi * p_.vStar[i].dot(piola_[j] * g) + Vj * p_.vStar[j].dot(piola_[i] * g) -
+            Wi * p_.vStar[i].dot(piola_[j] * g) + Wj * p_.vStar[j].dot(piola_[i] * g) -
             0.5 * p_.m[i] * p_.m[j] * visc * alongPair * (p_.vStar[i] + p_.vStar[j]).dot(xij);
       }
     });
     const double invM = 1.0 / p_.m[i];
-    p_.a[i] = invM * (force + hgForce);
     // de_i = V0_i P_i : dF_i / m_i, the dual of the stress forces, plus the viscous heating.
-    p_.de[i] = invM * (piola_[i].cwiseProduct(Sv)).sum() + viscous;
+    double power = (piola_[i].cwiseProduct(Sv)).sum();
+    if (axi) {  // the hoop force and its power, V0 P_thth dF_thth with dF_thth = v_r / R
+      force[0] -= hoopForce_[i];
+      power += hoopForce_[i] * p_.vStar[i][0];
+    }
+    p_.a[i] = invM * (force + hgForce);
+    p_.de[i] = invM * power + viscous;
     p_.muMax[i] = muMax;
     rates_[i].boundary = invM * boundaryPower;
     rates_[i].viscous = viscous;

@@ -2,8 +2,8 @@
 // Test helper: the speed of a compression front in a bar moving at -v0 along `axis` (x by
 // default) onto a held plane or wall at 0, from the half-amplitude crossing times (the mean
 // velocity along the axis of the nodes within `near` of each probe passing -v0 / 2, interpolated
-// within the step) at two probes; their difference removes the start-up. Works for any solver with positions(), velocities(),
-// nodeCount() and the drift / evaluate / kick phases.
+// within the step) at two probes; their difference removes the start-up. Works for any solver with
+// positions(), velocities(), nodeCount() and the drift / evaluate / kick phases.
 #pragma once
 #include <cmath>
 #include <cstddef>

@@ -108,7 +108,8 @@ TEST(Axisymmetric, LongitudinalWaveNearTheAxisWithinOnePercent) {
 // radii the pulse should travel at the bar speed c0 = sqrt(E / rho) (Kolsky 1963, eq. 3.3), not
 // at the plane-strain bar speed c0 / sqrt(1 - nu^2) (4.8 % faster for nu = 0.3). Disabled: at 8
 // particles per radius the present formulation gives 5461 m/s, 8 % above c0 (the lateral
-// release is too stiff); kept to measure that gap.
+// release is too stiff); kept to measure that gap. The total-Lagrangian formulation carries the
+// bar speed to 0.02 % (TotalLagrangian.AxisymmetricThinRodCarriesTheBarSpeed).
 TEST(Axisymmetric, DISABLED_BarWaveSpeedInAThinRodWithinOnePercent) {
   const double dx = 0.25e-3, v0 = 10.0;
   const std::string deck =
