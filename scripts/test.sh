@@ -13,7 +13,7 @@ if [ "${SHATTER_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake --build build-asan --target shatter_tests shatter
   export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
   export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
-  build-asan/shatter_tests --gtest_filter='-RubberRings.*:FlyerPlate.*:Fem.TaylorBar*:Fem2d.AxisymmetricTaylorBar*:Verney.*:ViscositySwitch.RodRebounds*'
+  build-asan/shatter_tests --gtest_filter='-RubberRings.*:FlyerPlate.*:Fem.TaylorBar*:Fem2d.AxisymmetricTaylorBar*:Verney.*:ViscositySwitch.RodRebounds*:TotalLagrangian.AxisymmetricThinRod*:TotalLagrangian.AxisymmetricTaylorBar*'
   for deck in tests/decks/bad/*.yaml; do
     bash tests/cli/bad_deck.sh build-asan/shatter "$deck" > /dev/null
   done
