@@ -15,6 +15,7 @@
 
 #include "geometry/axisymmetric.hpp"
 #include "support/deck.hpp"
+#include "support/taylor_shape.hpp"
 
 using namespace shatter;
 
@@ -241,24 +242,6 @@ std::string taylorDeck(const std::string& file, const std::string& resolution) {
   return deck;
 }
 
-// Final length (highest minus lowest particle centre + one spacing: a bar that rebounds from a
-// stonewall is measured, not its height above the wall) and foot diameter (twice the largest
-// distance from the axis of an intact particle centre (damage < 0.99) within one spacing of the
-// lowest, + one spacing; failed particles that fly off are no part of the foot) of a Taylor bar
-// whose axis is the last coordinate, m.
-template <int Dim>
-std::pair<double, double> taylorShape(const sph::Particles<Dim>& p, double dx) {
-  double top = -1e30, bottom = 1e30, radius = 0;
-  for (std::size_t i = 0; i < p.nReal; ++i) {
-    top = std::max(top, p.x[i][Dim - 1]);
-    bottom = std::min(bottom, p.x[i][Dim - 1]);
-  }
-  for (std::size_t i = 0; i < p.nReal; ++i)
-    if (p.x[i][Dim - 1] < bottom + dx && p.state[i].damage < 0.99)
-      radius = std::max(radius, p.x[i].template head<Dim - 1>().norm());
-  return {top - bottom + dx, 2 * radius + dx};
-}
-
 }  // namespace
 
 // The comparison behind the regression below: the axisymmetric example and the 3D quarter model
@@ -283,8 +266,8 @@ TEST(Axisymmetric, DISABLED_TaylorBarAgainst3dQuarterModel) {
   test::advanceTo(quarter, 80e-6);
   const double quarterSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto [La, Da] = taylorShape(axi.particles(), dx);
-  const auto [Lq, Dq] = taylorShape(quarter.particles(), dx);
+  const auto [La, Da] = test::taylorShape(axi.particles(), dx);
+  const auto [Lq, Dq] = test::taylorShape(quarter.particles(), dx);
   std::printf(
       "Taylor bar at 0.5 mm, 80 us: axisymmetric L = %.3f mm, D = %.3f mm (%zu particles, %.1f s); "
       "3D quarter L = %.3f mm, D = %.3f mm (%zu particles, %.1f s); differences %+.2f %%, %+.2f "
@@ -305,7 +288,7 @@ TEST(Axisymmetric, TaylorBarShortensByPlasticFlow) {
       test::deckFromText(taylorDeck("taylor-bar-copper-axisymmetric.yaml", "0.5 mm")));
   axi.initialise();
   test::advanceTo(axi, 80e-6);
-  const auto [length, foot] = taylorShape(axi.particles(), dx);
+  const auto [length, foot] = test::taylorShape(axi.particles(), dx);
   std::printf(
       "axisymmetric Taylor bar at 0.5 mm: L = %.3f mm (3D quarter 17.216 mm, %+.2f %%), foot "
       "%.3f mm (3D quarter 15.570 mm)\n",

@@ -19,6 +19,7 @@
 #include "io/config.hpp"
 #include "support/deck.hpp"
 #include "support/fem_helpers.hpp"
+#include "support/taylor_shape.hpp"
 #include "support/wall_rebound.hpp"
 #include "support/wave_probe.hpp"
 
@@ -273,19 +274,6 @@ TEST(TotalLagrangian, AxisymmetricTaylorBarAgreesWithFemWithinThreePercent) {
 
 namespace {
 
-// Final length (top - bottom + dx) and foot diameter (2 r + dx at the lowest row) of a Taylor bar
-// whose axis is the last coordinate, from particle centres.
-template <int Dim>
-std::pair<double, double> taylorShape(const sph::Particles<Dim>& p, double dx) {
-  double top = -1, bottom = 1, radius = 0;
-  for (std::size_t i = 0; i < p.nReal; ++i)
-    top = std::max(top, p.x[i][Dim - 1]), bottom = std::min(bottom, p.x[i][Dim - 1]);
-  for (std::size_t i = 0; i < p.nReal; ++i)
-    if (p.x[i][Dim - 1] < bottom + dx)
-      radius = std::max(radius, p.x[i].template head<Dim - 1>().norm());
-  return {top - bottom + dx, 2 * radius + dx};
-}
-
 template <int Dim>
 std::pair<double, double> totalLagrangianTaylor(const char* example, double dx) {
   Config cfg = readDeck(std::string(SHATTER_SOURCE_DIR) + "/examples/" + example);
@@ -293,7 +281,7 @@ std::pair<double, double> totalLagrangianTaylor(const char* example, double dx) 
   auto solver = buildSolver<Dim>(cfg);
   solver.initialise();
   test::advanceTo(solver, cfg.endTime);
-  return taylorShape(solver.particles(), dx);
+  return test::taylorShape(solver.particles(), dx);
 }
 
 }  // namespace
