@@ -7,27 +7,11 @@
 #include <map>
 
 #include "fem/solver.hpp"
+#include "geometry/cell_key.hpp"
 
 namespace shatter::fem {
 
 namespace {
-
-// Cell key of a point: 21 bits per axis, offset to unsigned and clamped (a body that far out is
-// not in contact with anything near the others anyway).
-inline std::uint64_t cellKey(long ix, long iy, long iz = 0) {
-  auto c = [](long i) {
-    return static_cast<std::uint64_t>(std::clamp(i, -(1L << 20), (1L << 20) - 1) + (1L << 20));
-  };
-  return c(ix) << 42 | c(iy) << 21 | c(iz);
-}
-
-// The cell of a point, of side `cell`.
-template <int Dim>
-std::array<long, 3> cellOf(const Vec<Dim>& p, double cell) {
-  std::array<long, 3> c{0, 0, 0};
-  for (int d = 0; d < Dim; ++d) c[d] = std::lround(std::floor(p[d] / cell));
-  return c;
-}
 
 // The unit normal of a facet (3D: (b - a) x (c - a), 2D: perp(b - a)) before normalising, and
 // its measure (twice the triangle's area, the segment's length).
@@ -86,6 +70,24 @@ void Solver<Dim>::refreshSurface() {
     if (!initialSurface_.empty()) exposed_[n] = surfaceNode_[n] && !initialSurface_[n];
   }
   surfaceDirty_ = false;
+  ++surfaceVersion_;
+}
+
+template <int Dim>
+SurfaceView<Dim> Solver<Dim>::surface() {
+  if (surfaceDirty_) refreshSurface();
+  if (stageVersion_ != surfaceVersion_) {
+    // A facet whose nodes all hold one velocity component lies on a symmetry (or fixed) plane,
+    // or on the axis: the other half of the model is there, not another body.
+    stageFacets_.clear();
+    for (const auto& t : surfaceTri_) {
+      std::uint8_t shared = kAll;
+      for (const int a : t) shared &= constraint_[a];
+      if (!shared) stageFacets_.push_back(t);
+    }
+    stageVersion_ = surfaceVersion_;
+  }
+  return {stageFacets_.data(), stageFacets_.size()};
 }
 
 template <int Dim>
@@ -281,6 +283,8 @@ void Solver<Dim>::findWalls(double time, double dt) {
 
 template void Solver<2>::refreshSurface();
 template void Solver<3>::refreshSurface();
+template SurfaceView<2> Solver<2>::surface();
+template SurfaceView<3> Solver<3>::surface();
 template void Solver<2>::findContacts(double);
 template void Solver<3>::findContacts(double);
 template void Solver<2>::findWalls(double, double);

@@ -131,6 +131,7 @@ class Solver final : public BodySolver<Dim> {
   CellView cells() const override;
   PointView<Dim> points() const override;
   MotionView<Dim> motion() override;
+  SurfaceView<Dim> surface() override;
   void save(ArchiveWriter& out) const override;
   void restore(const ArchiveReader& in, double time, double dt, long steps) override;
   EnergyTerms energy() const override;
@@ -207,6 +208,11 @@ class Solver final : public BodySolver<Dim> {
   std::vector<std::array<int, kFacetNodes == 4 ? 3 : 2>> surfaceTri_;
   std::vector<std::uint8_t> surfaceNode_;
   std::vector<std::int32_t> surfaceNodes_;
+  std::uint64_t surfaceVersion_ = 0;  // counts the surface's rebuilds
+  // The facets a contact stage sees (surface(): those not on a symmetry or fixed plane), and the
+  // surface version they were taken from.
+  std::vector<std::array<int, Dim>> stageFacets_;
+  std::uint64_t stageVersion_ = ~std::uint64_t{0};
   std::vector<std::pair<std::uint64_t, std::int32_t>> cellTris_;
   std::vector<V> facetNormal_;        // unit outward normal of each surface facet, this step
   std::vector<double> facetMeasure_;  // twice its area (3D) or its length (2D); 0 if degenerate

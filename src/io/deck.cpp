@@ -119,6 +119,22 @@ void checkTotalLagrangian(const Config& cfg) {
     }
 }
 
+// Bodies of different solvers share a run where a contact stage joins them: SPH particles meet
+// FEM surfaces (contact/particle_surface.hpp); nothing joins FDEM to another solver yet.
+void checkSolverMix(const Config& cfg) {
+  for (const auto& a : cfg.bodies)
+    for (const auto& b : cfg.bodies) {
+      if (a.solver == b.solver || (a.solver != "fdem" && b.solver != "fdem")) continue;
+      const BodyConfig& f = a.solver == "fdem" ? a : b;
+      const BodyConfig& o = a.solver == "fdem" ? b : a;
+      throw InputError("body '" + f.name + "' (solver fdem) shares this run with body '" + o.name +
+                           "' (solver " + o.solver +
+                           "), but no contact between those solvers exists yet (solvers sph and "
+                           "fem meet through contact)",
+                       f.where);
+    }
+}
+
 void readSph(const YamlReader& r, const YAML::Node& n, sph::Options& o) {
   r.allowKeys(
       n,
@@ -454,6 +470,7 @@ Config readDeck(const std::string& path) {
                                "' is solver fdem (use a roller or a fixed plane)",
                            bc.where);
   if (cfg.sph.totalLagrangian) checkTotalLagrangian(cfg);
+  checkSolverMix(cfg);
   if (const auto gs = root["gauges"]) {
     if (!gs.IsMap()) r.fail(gs, "gauges must be a map of named gauges");
     for (const auto& kv : gs) {

@@ -38,7 +38,8 @@ std::size_t cellCount(const FramePiece<Dim>& piece) {
   return piece.cells.size() > 0 ? piece.cells.size() : piece.points.count;
 }
 
-// One written array of field `name` over the points (onCells false) or cells of every piece.
+// One written array of field `name` over the points (onCells false) or cells of every piece; a
+// piece without the field (or with it on the other kind) writes zeros.
 template <int Dim>
 bool gatherField(const std::vector<FramePiece<Dim>>& pieces, const std::string& name, bool onCells,
                  std::vector<Array>& out) {
@@ -56,7 +57,10 @@ bool gatherField(const std::vector<FramePiece<Dim>>& pieces, const std::string& 
   for (const auto& piece : pieces) {
     const std::size_t n = onCells ? cellCount(piece) : piece.points.count;
     const FieldView* f = findField(piece.fields, name);
-    if (f && f->onCells == onCells)
+    // A particle piece's vertex cell i is its point i: beside a mesh's cell field (a run of two
+    // solvers) the particles' point field fills their cells.
+    const bool vertices = onCells && piece.cells.size() == 0;
+    if (f && (f->onCells == onCells || vertices))
       for (std::size_t i = 0; i < n; ++i)
         for (int c = 0; c < nc; ++c) v[nc * (base + i) + c] = static_cast<float>((*f)(i, c));
     base += n;

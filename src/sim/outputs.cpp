@@ -77,6 +77,11 @@ void recordEnergy(const Simulation<Dim>& sim, RunState<Dim>& rs) {
       rs.historyNames.push_back(solver->name() + "_" + name);
       row.push_back(value);
     }
+  for (const auto& stage : sim.contacts())
+    for (const auto& [name, value] : stage->history()) {
+      rs.historyNames.push_back(stage->name() + "_" + name);
+      row.push_back(value);
+    }
   if (!rs.historyNames.empty()) rs.history.insert(rs.history.end(), row.begin(), row.end());
   const auto columns = e.columns();
   rs.energyColumns = 1 + static_cast<int>(columns.size());

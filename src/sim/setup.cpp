@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "contact/particle_surface.hpp"
 #include "geometry/shapes.hpp"
 #include "io/deck_shapes.hpp"
 #include "sim/solver_registry.hpp"
@@ -139,12 +140,11 @@ Simulation<Dim> buildSimulation(const Config& cfg) {
     if (it == groups.end()) it = groups.insert(groups.end(), {name, {}});
     it->second.push_back(static_cast<int>(b));
   }
-  if (groups.size() > 1)
-    throw InputError("bodies of different solvers (" + groups[0].first + ", " + groups[1].first +
-                         ") would share this run, but no contact between those solvers exists yet",
-                     cfg.bodies[groups[1].second[0]].where);
+  // Solvers meet through contact stages (the deck refuses a mix that none joins): particles
+  // (SPH) meet the surfaces of meshed bodies (FEM) through contact/particle_surface.hpp.
   Simulation<Dim> sim;
   std::int64_t firstId = 0;
+  std::vector<int> particles, surfaces;
   for (const auto& [name, members] : groups) {
     const SolverEntry* entry = findSolver(name);
     if (!entry)
@@ -152,7 +152,23 @@ Simulation<Dim> buildSimulation(const Config& cfg) {
                        cfg.bodies[members[0]].where);
     auto solver = entry->factory<Dim>()(cfg, members, firstId);
     firstId += static_cast<std::int64_t>(solver->points().count);
+    (name == "sph" ? particles : surfaces).push_back(static_cast<int>(sim.solvers().size()));
     sim.add(std::move(solver));
+  }
+  if constexpr (Dim >= 2) {
+    if (!particles.empty() && !surfaces.empty()) {
+      std::vector<double> youngs;
+      for (const BodyConfig& b : cfg.bodies) {
+        const Material& m = cfg.materials[b.material];
+        const double K = m.bulkModulus(), G = m.shearModulus();
+        youngs.push_back(K > 0 && G > 0 ? 9 * K * G / (3 * K + G) : K);
+      }
+      typename ParticleSurfaceContact<Dim>::Options o;
+      o.penalty = cfg.fem.contactPenalty, o.friction = cfg.fem.contactFriction;
+      o.cfl = cfg.fem.cfl, o.axisymmetric = cfg.axisymmetric;
+      sim.addContact(
+          std::make_unique<ParticleSurfaceContact<Dim>>(particles, surfaces, std::move(youngs), o));
+    }
   }
   return sim;
 }

@@ -2,6 +2,7 @@
 #include "sim/simulation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "solver/step_collapse.hpp"
@@ -12,6 +13,13 @@ template <int Dim>
 double Simulation<Dim>::nextStep() const {
   double dt = std::numeric_limits<double>::infinity();
   for (const auto& s : solvers_) dt = std::min(dt, s->stableStep());
+  double stages = 0;  // sum of 1 / dt^2 of the contact stages
+  for (const auto& c : contacts_) {
+    const double d = c->stableStep();
+    if (std::isfinite(d)) stages += 1 / (d * d);
+  }
+  if (stages > 0)
+    dt = std::isfinite(dt) ? 1 / std::sqrt(1 / (dt * dt) + stages) : 1 / std::sqrt(stages);
   return dt;
 }
 
@@ -54,6 +62,7 @@ template <int Dim>
 EnergyTerms Simulation<Dim>::energy() const {
   EnergyTerms e;
   for (const auto& s : solvers_) e += s->energy();
+  for (const auto& c : contacts_) e += c->energy();
   return e;
 }
 
@@ -74,8 +83,11 @@ std::size_t Simulation<Dim>::memoryBytes() const {
 template <int Dim>
 PhaseSeconds Simulation<Dim>::phaseSeconds() const {
   PhaseSeconds sum;
-  for (const auto& s : solvers_)
-    for (const auto& [name, seconds] : s->phaseSeconds()) {
+  std::vector<PhaseSeconds> parts;
+  for (const auto& s : solvers_) parts.push_back(s->phaseSeconds());
+  for (const auto& c : contacts_) parts.push_back(c->phaseSeconds());
+  for (const auto& part : parts)
+    for (const auto& [name, seconds] : part) {
       auto it =
           std::find_if(sum.begin(), sum.end(), [&](const auto& e) { return e.first == name; });
       if (it == sum.end())
@@ -92,6 +104,7 @@ void Simulation<Dim>::save(ArchiveWriter& out) const {
   out.putScalar("clock/dt", dt_);
   out.putScalar<std::int64_t>("clock/steps", steps_);
   for (const auto& s : solvers_) s->save(out);
+  for (const auto& c : contacts_) c->save(out);
 }
 
 template <int Dim>
@@ -100,6 +113,7 @@ void Simulation<Dim>::restore(const ArchiveReader& in) {
   dt_ = dtReference_ = in.getScalar<double>("clock/dt");
   steps_ = static_cast<long>(in.getScalar<std::int64_t>("clock/steps"));
   for (auto& s : solvers_) s->restore(in, time_, dt_, steps_);
+  for (auto& c : contacts_) c->restore(in);
 }
 
 template class Simulation<1>;

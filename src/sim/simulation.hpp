@@ -2,7 +2,9 @@
 // A simulation of bodies, each owned by a solver behind the BodySolver interface, advanced
 // together with one global time step: every solver drifts, every solver evaluates its forces,
 // the contact stages act, every solver kicks. The step is the smallest stable step of all
-// solvers.
+// solvers, shortened by the contact stages' springs: frequencies add as squares (a point's
+// Gershgorin row holds its own springs and the stage's), 1/dt^2 = 1/dt_solvers^2 + sum
+// 1/dt_stage^2.
 #pragma once
 #include <memory>
 #include <vector>
@@ -42,6 +44,7 @@ class Simulation {
   void restore(const ArchiveReader& in);
 
   const std::vector<std::unique_ptr<BodySolver<Dim>>>& solvers() const { return solvers_; }
+  const std::vector<std::unique_ptr<ContactStage<Dim>>>& contacts() const { return contacts_; }
 
  private:
   double nextStep() const;

@@ -117,6 +117,8 @@ nlohmann::ordered_json makeSummary(const Config& cfg, const Simulation<Dim>& sim
     j["solvers"][s->name()] = {{"points", s->points().count}};
     for (const auto& [name, value] : s->history()) j["solvers"][s->name()][name] = value;
   }
+  for (const auto& c : sim.contacts())
+    for (const auto& [name, value] : c->history()) j["contact"][c->name()][name] = value;
   j["wall_time_s"] = wall;
   j["particle_steps_per_s"] =
       wall > 0 ? static_cast<double>(points) * outcome.stepsThisSession / wall : 0.0;

@@ -105,6 +105,9 @@ class BodySolver {
   virtual PointView<Dim> points() const = 0;
   // Accelerations that a contact stage may add to, between evaluate() and kick().
   virtual MotionView<Dim> motion() = 0;
+  // The surface a contact stage pushes other solvers' points out of (empty for a particle
+  // solver); valid until the solver next changes its arrays.
+  virtual SurfaceView<Dim> surface() { return {}; }
 
   virtual void save(ArchiveWriter& out) const = 0;
   // Restores the state saved by save() at `time` (s), whose next step was `dt` (s), after

@@ -6,6 +6,7 @@
 // arrays, so publishing copies nothing: they stay valid until the solver next changes its
 // arrays (a step, a sort).
 #pragma once
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -84,6 +85,16 @@ struct MotionView {
   const double* v = nullptr;  // Dim per point
   const double* m = nullptr;
   double* a = nullptr;  // Dim per point
+};
+
+// The contact surface of a meshed solver, as a contact stage between solvers sees it: facets
+// (3D: triangles, each exposed quadrilateral split in two; 2D: segments) of the points of its
+// points(), ordered so that (b - a) x (c - a) (3D) or perp(b - a) (2D) points out of the body.
+// Facets lying on a symmetry plane of the run are left out: nothing meets a body there.
+template <int Dim>
+struct SurfaceView {
+  const std::array<int, Dim>* facet = nullptr;
+  std::size_t count = 0;
 };
 
 }  // namespace shatter

@@ -152,6 +152,7 @@ TEST(SolverInterface, FailedWritesNameTheFile) {
 // between evaluate and kick, so that both half kicks of every step carry it.
 template <int Dim>
 struct UniformPull final : ContactStage<Dim> {
+  std::string name() const override { return "uniform_pull"; }
   double g = -1000.0;  // m/s^2 along the last axis
   void apply(const std::vector<BodySolver<Dim>*>& solvers, double, double) override {
     for (auto* s : solvers) {

@@ -1,0 +1,299 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "contact/particle_surface.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "geometry/cell_key.hpp"
+
+namespace shatter {
+
+namespace {
+
+// perp(a, b) = (b, -a): the outward normal of an FEM boundary segment (fem/element.hpp).
+inline Vec2 facetNormal(const std::array<Vec2, 2>& x) {
+  const Vec2 e = x[1] - x[0];
+  return Vec2(e[1], -e[0]);
+}
+inline Vec3 facetNormal(const std::array<Vec3, 3>& x) {
+  return (x[1] - x[0]).cross(x[2] - x[0]);
+}
+
+// Barycentric weights of the point of a segment nearest to p.
+inline Vec2 closestPoint(const Vec2& p, const std::array<Vec2, 2>& x) {
+  const Vec2 e = x[1] - x[0];
+  const double t = std::clamp((p - x[0]).dot(e) / e.squaredNorm(), 0.0, 1.0);
+  return Vec2(1 - t, t);
+}
+
+// Barycentric weights of the point of a triangle nearest to p, by the Voronoi regions of its
+// corners, edges and face (Ericson 2005, Real-Time Collision Detection, section 5.1.5).
+inline Vec3 closestPoint(const Vec3& p, const std::array<Vec3, 3>& x) {
+  const Vec3 ab = x[1] - x[0], ac = x[2] - x[0];
+  const Vec3 ap = p - x[0];
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return Vec3(1, 0, 0);
+  const Vec3 bp = p - x[1];
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return Vec3(0, 1, 0);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return Vec3(1 - v, v, 0);
+  }
+  const Vec3 cp = p - x[2];
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return Vec3(0, 0, 1);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    return Vec3(1 - w, 0, w);
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return Vec3(0, 1 - w, w);
+  }
+  const double denom = 1 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  return Vec3(1 - v - w, v, w);
+}
+
+}  // namespace
+
+template <int Dim>
+ParticleSurfaceContact<Dim>::ParticleSurfaceContact(std::vector<int> particles,
+                                                    std::vector<int> surfaces,
+                                                    std::vector<double> bodyYoungs, Options options)
+    : particles_(std::move(particles)),
+      surfaces_(std::move(surfaces)),
+      bodyYoungs_(std::move(bodyYoungs)),
+      options_(options) {}
+
+template <int Dim>
+void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& solvers, double,
+                                        double dt) {
+  const auto start = std::chrono::steady_clock::now();
+  struct Timer {  // adds the time spent to seconds_ on every way out
+    double& total;
+    std::chrono::steady_clock::time_point t0;
+    ~Timer() {
+      total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  } timer{seconds_, start};
+  using V = Vec<Dim>;
+  potential_ = 0, maxRow_ = 0, contacts_ = 0;
+  force_.setZero();
+
+  // The facets of every surface solver, with their normals now; the largest facet's reach.
+  facets_.clear();
+  nodeForce_.resize(surfaces_.size()), nodeRow_.resize(surfaces_.size());
+  std::vector<PointView<Dim>> nodes(surfaces_.size());
+  double extent = 0;  // the largest distance from a facet's centre to its nodes
+  V lo = V::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (std::size_t s = 0; s < surfaces_.size(); ++s) {
+    BodySolver<Dim>& solver = *solvers[surfaces_[s]];
+    nodes[s] = solver.points();
+    nodeForce_[s].assign(nodes[s].count, V::Zero());
+    nodeRow_[s].assign(nodes[s].count, 0.0);
+    const SurfaceView<Dim> surface = solver.surface();
+    for (std::size_t f = 0; f < surface.count; ++f) {
+      Facet facet;
+      facet.solver = static_cast<int>(s);
+      facet.node = surface.facet[f];
+      std::array<V, Dim> x;
+      V centre = V::Zero();
+      for (int j = 0; j < Dim; ++j) centre += (x[j] = nodes[s].position(facet.node[j])) / Dim;
+      const V normal = facetNormal(x);
+      facet.measure = normal.norm();
+      if (!(facet.measure > 0)) continue;  // degenerate: no plane to push out of
+      facet.normal = normal / facet.measure;
+      for (int j = 0; j < Dim; ++j) {
+        extent = std::max(extent, (x[j] - centre).norm());
+        lo = lo.cwiseMin(x[j]), hi = hi.cwiseMax(x[j]);
+      }
+      facets_.push_back(facet);
+    }
+  }
+  if (facets_.empty()) return;
+
+  for (const int ps : particles_) {
+    const PointView<Dim> p = solvers[ps]->points();
+    const MotionView<Dim> motion = solvers[ps]->motion();
+    double sMax = 0;
+    for (std::size_t i = 0; i < p.count; ++i) sMax = std::max(sMax, p.cellSize(i));
+    // Reach in front of a facet: the radius plus one spacing (the band whose springs enter the
+    // step); behind it: half the larger of the facet and the particle.
+    const double front = 1.5 * sMax, behind = std::max(extent, 0.5 * sMax);  // m
+    const double cell = extent + std::max(front, behind);
+    cells_.resize(facets_.size());
+    for (std::size_t f = 0; f < facets_.size(); ++f) {
+      V centre = V::Zero();
+      for (int j = 0; j < Dim; ++j)
+        centre += nodes[facets_[f].solver].position(facets_[f].node[j]) / Dim;
+      const auto c = cellOf<Dim>(centre, cell);
+      cells_[f] = {cellKey(c[0], c[1], c[2]), static_cast<std::int32_t>(f)};
+    }
+    std::sort(cells_.begin(), cells_.end());
+    const V boxLo = lo - V::Constant(cell), boxHi = hi + V::Constant(cell);
+
+    hits_.assign(p.count, Hit{});
+    const auto n = static_cast<std::int64_t>(p.count);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      const V x = p.position(i);
+      if ((x.array() < boxLo.array()).any() || (x.array() > boxHi.array()).any()) continue;
+      const double s = p.cellSize(i), r = 0.5 * s;
+      const V before = x - dt * p.velocity(i);  // the centre at the start of the step
+      const auto [ix, iy, iz] = cellOf<Dim>(x, cell);
+      // The facet nearest to the centre: the distance to its closest point in front of it, or
+      // the depth behind its plane where the centre projects inside it.
+      Hit best;
+      best.d = std::numeric_limits<double>::infinity();
+      double nearest = std::numeric_limits<double>::infinity();  // |best.d|
+      const long zRange = Dim == 3 ? 1 : 0;
+      for (long dx = -1; dx <= 1; ++dx)
+        for (long dy = -1; dy <= 1; ++dy)
+          for (long dz = -zRange; dz <= zRange; ++dz) {
+            const std::uint64_t key = cellKey(ix + dx, iy + dy, iz + dz);
+            auto it = std::lower_bound(cells_.begin(), cells_.end(),
+                                       std::pair<std::uint64_t, std::int32_t>{key, -1});
+            for (; it != cells_.end() && it->first == key; ++it) {
+              const Facet& f = facets_[it->second];
+              const PointView<Dim>& q = nodes[f.solver];
+              std::array<V, Dim> y;
+              for (int j = 0; j < Dim; ++j) y[j] = q.position(f.node[j]);
+              const double plane = (x - y[0]).dot(f.normal);
+              if (plane > r + s || plane < -behind || std::abs(plane) >= nearest) continue;
+              const V w = closestPoint(x, y);
+              V c = V::Zero();
+              for (int j = 0; j < Dim; ++j) c += w[j] * y[j];
+              const bool inside = (w.array() > 0).all();
+              double d;
+              V normal = f.normal;
+              if (plane >= 0) {
+                d = (x - c).norm();  // in front: to the closest point, on an edge or a corner
+                if (d > 0 && !inside) normal = (x - c) / d;
+              } else if (inside) {
+                d = plane;  // behind the plane, over the facet
+              } else {
+                continue;  // behind the plane beside the facet: a neighbouring facet's
+              }
+              if (d > r + s || std::abs(d) >= nearest) continue;
+              // It came through this facet: at the start of the step it was in front of the
+              // facet's plane, or behind it by less than its radius.
+              const V aBefore = y[0] - dt * q.velocity(f.node[0]);
+              if ((before - aBefore).dot(f.normal) < -r) continue;
+              nearest = std::abs(d);
+              best.facet = it->second, best.weight = w, best.d = d, best.r = r;
+              best.normal = normal;
+            }
+          }
+      if (best.facet < 0) continue;
+      const Facet& f = facets_[best.facet];
+      const int bodyP = p.body(i), bodyF = nodes[f.solver].body(f.node[0]);
+      const double E = std::min(bodyYoungs_[bodyP], bodyYoungs_[bodyF]);
+      const double depth = Dim == 3 ? s : (options_.axisymmetric ? x[0] : 1.0);
+      best.k = options_.penalty * E * depth;
+      hits_[i] = best;
+    }
+
+    // Forces and springs in particle order: the same on any number of threads.
+    for (std::size_t i = 0; i < p.count; ++i) {
+      const Hit& h = hits_[i];
+      if (h.facet < 0) continue;
+      const Facet& f = facets_[h.facet];
+      maxRow_ = std::max(maxRow_, 2 * h.k / p.m(i));
+      for (int j = 0; j < Dim; ++j) nodeRow_[f.solver][f.node[j]] += 2 * h.k * h.weight[j];
+      const double penetration = h.r - h.d;
+      if (penetration <= 0) continue;
+      V force = h.k * penetration * h.normal;
+      if (options_.friction > 0) {
+        // Coulomb friction against the particle's sliding over the facet (relative to the
+        // facet's velocity at the contact point), no more than stops that sliding within the
+        // step: f on the particle and -w_j f on the nodes change it by dt f (1/m + sum w_j^2/m_j).
+        const PointView<Dim>& q = nodes[f.solver];
+        V rel = p.velocity(i);
+        double compliance = 1 / p.m(i);
+        for (int j = 0; j < Dim; ++j) {
+          rel -= h.weight[j] * q.velocity(f.node[j]);
+          compliance += h.weight[j] * h.weight[j] / q.m(f.node[j]);
+        }
+        const V slide = rel - rel.dot(h.normal) * h.normal;
+        const double speed = slide.norm();
+        if (speed > 0) {
+          double ft = options_.friction * h.k * penetration;
+          if (dt > 0) ft = std::min(ft, speed / (dt * compliance));
+          force -= ft / speed * slide;
+          frictionWork_ += ft * speed * dt;  // dissipated over the step
+        }
+      }
+      for (int d = 0; d < Dim; ++d) motion.a[Dim * i + d] += force[d] / p.m(i);
+      for (int j = 0; j < Dim; ++j) nodeForce_[f.solver][f.node[j]] -= h.weight[j] * force;
+      force_ -= force;
+      potential_ += 0.5 * h.k * penetration * penetration;
+      ++contacts_;
+    }
+  }
+  for (std::size_t s = 0; s < surfaces_.size(); ++s) {
+    const MotionView<Dim> motion = solvers[surfaces_[s]]->motion();
+    for (std::size_t j = 0; j < nodes[s].count; ++j) {
+      if (nodeRow_[s][j] == 0) continue;
+      maxRow_ = std::max(maxRow_, nodeRow_[s][j] / motion.m[j]);
+      for (int d = 0; d < Dim; ++d) motion.a[Dim * j + d] += nodeForce_[s][j][d] / motion.m[j];
+    }
+  }
+}
+
+template <int Dim>
+double ParticleSurfaceContact<Dim>::stableStep() const {
+  if (!(maxRow_ > 0)) return std::numeric_limits<double>::infinity();
+  return options_.cfl * 2 / std::sqrt(maxRow_);
+}
+
+template <int Dim>
+EnergyTerms ParticleSurfaceContact<Dim>::energy() const {
+  EnergyTerms e;
+  e.contact = (potential_ + frictionWork_) * fullBody();
+  e.hasContact = true;
+  return e;
+}
+
+template <int Dim>
+std::vector<std::pair<std::string, double>> ParticleSurfaceContact<Dim>::history() const {
+  std::vector<std::pair<std::string, double>> h{{"contacts", static_cast<double>(contacts_)}};
+  // Full-body force: per radian times 2 pi in an axisymmetric run (its radial part cancels
+  // around the axis); per metre in plane strain.
+  for (int d = 0; d < Dim; ++d)
+    h.emplace_back(std::string("force_") + "xyz"[d] + "_N",
+                   options_.axisymmetric && d == 0 ? 0.0 : force_[d] * fullBody());
+  return h;
+}
+
+template <int Dim>
+void ParticleSurfaceContact<Dim>::save(ArchiveWriter& out) const {
+  std::vector<double> state{potential_, maxRow_, static_cast<double>(contacts_), frictionWork_};
+  for (int d = 0; d < Dim; ++d) state.push_back(force_[d]);
+  out.put("contact/particle_surface", state);
+}
+
+template <int Dim>
+void ParticleSurfaceContact<Dim>::restore(const ArchiveReader& in) {
+  std::vector<double> state;
+  in.get("contact/particle_surface", state);
+  if (state.size() != 4 + Dim)
+    in.refuse("dataset contact/particle_surface holds " + std::to_string(state.size()) +
+              " values, not " + std::to_string(4 + Dim));
+  potential_ = state[0], maxRow_ = state[1];
+  contacts_ = static_cast<std::size_t>(state[2]);
+  frictionWork_ = state[3];
+  for (int d = 0; d < Dim; ++d) force_[d] = state[4 + d];
+}
+
+template class ParticleSurfaceContact<2>;
+template class ParticleSurfaceContact<3>;
+
+}  // namespace shatter
