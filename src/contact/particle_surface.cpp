@@ -67,10 +67,12 @@ inline Vec3 closestPoint(const Vec3& p, const std::array<Vec3, 3>& x) {
 template <int Dim>
 ParticleSurfaceContact<Dim>::ParticleSurfaceContact(std::vector<int> particles,
                                                     std::vector<int> surfaces,
-                                                    std::vector<double> bodyYoungs, Options options)
+                                                    std::vector<double> bodyYoungs,
+                                                    std::vector<double> bodyDensity, Options options)
     : particles_(std::move(particles)),
       surfaces_(std::move(surfaces)),
       bodyYoungs_(std::move(bodyYoungs)),
+      bodyDensity_(std::move(bodyDensity)),
       options_(options) {}
 
 template <int Dim>
@@ -148,6 +150,13 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
       if ((x.array() < boxLo.array()).any() || (x.array() > boxHi.array()).any()) continue;
       const double s = p.cellSize(i), r = 0.5 * s;
       const V before = x - dt * p.velocity(i);  // the centre at the start of the step
+      // How far behind its facet's plane its contact held it last step (0 if none), m.
+      double held = 0;
+      {
+        const auto it = std::lower_bound(behind_.begin(), behind_.end(),
+                                         std::pair<std::int64_t, double>{p.id[i], -1.0});
+        if (it != behind_.end() && it->first == p.id[i]) held = it->second;
+      }
       const auto [ix, iy, iz] = cellOf<Dim>(x, cell);
       // The facet nearest to the centre: the distance to its closest point in front of it, or
       // the depth behind its plane where the centre projects inside it.
@@ -184,9 +193,10 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
               }
               if (d > r + s || std::abs(d) >= nearest) continue;
               // It came through this facet: at the start of the step it was in front of the
-              // facet's plane, or behind it by less than its radius.
+              // facet's plane, or no deeper behind it than its contact held it then (to 1 % of
+              // its spacing).
               const V aBefore = y[0] - dt * q.velocity(f.node[0]);
-              if ((before - aBefore).dot(f.normal) < -r) continue;
+              if ((before - aBefore).dot(f.normal) < -(held + 0.01 * s)) continue;
               nearest = std::abs(d);
               best.facet = it->second, best.weight = w, best.d = d, best.r = r;
               best.normal = normal;
@@ -196,12 +206,13 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
       const Facet& f = facets_[best.facet];
       const int bodyP = p.body(i), bodyF = nodes[f.solver].body(f.node[0]);
       const double E = std::min(bodyYoungs_[bodyP], bodyYoungs_[bodyF]);
-      const double depth = Dim == 3 ? s : (options_.axisymmetric ? x[0] : 1.0);
-      best.k = options_.penalty * E * depth;
+      // m / (rho_0 s^2): s in 3D, 1 per metre in plane strain, the initial radius per radian.
+      best.k = options_.penalty * E * p.m(i) / (bodyDensity_[bodyP] * s * s);
       hits_[i] = best;
     }
 
     // Forces and springs in particle order: the same on any number of threads.
+    behind_.clear();
     for (std::size_t i = 0; i < p.count; ++i) {
       const Hit& h = hits_[i];
       if (h.facet < 0) continue;
@@ -236,7 +247,9 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
       force_ -= force;
       potential_ += 0.5 * h.k * penetration * penetration;
       ++contacts_;
+      if (h.d < 0) behind_.emplace_back(p.id[i], -h.d);
     }
+    std::sort(behind_.begin(), behind_.end());
   }
   for (std::size_t s = 0; s < surfaces_.size(); ++s) {
     const MotionView<Dim> motion = solvers[surfaces_[s]]->motion();
@@ -278,6 +291,11 @@ void ParticleSurfaceContact<Dim>::save(ArchiveWriter& out) const {
   std::vector<double> state{potential_, maxRow_, static_cast<double>(contacts_), frictionWork_};
   for (int d = 0; d < Dim; ++d) state.push_back(force_[d]);
   out.put("contact/particle_surface", state);
+  std::vector<std::int64_t> ids;
+  std::vector<double> depths;
+  for (const auto& [id, depth] : behind_) ids.push_back(id), depths.push_back(depth);
+  out.put("contact/particle_surface_held_id", ids);
+  out.put("contact/particle_surface_held_depth", depths);
 }
 
 template <int Dim>
@@ -291,6 +309,14 @@ void ParticleSurfaceContact<Dim>::restore(const ArchiveReader& in) {
   contacts_ = static_cast<std::size_t>(state[2]);
   frictionWork_ = state[3];
   for (int d = 0; d < Dim; ++d) force_[d] = state[4 + d];
+  std::vector<std::int64_t> ids;
+  std::vector<double> depths;
+  in.get("contact/particle_surface_held_id", ids);
+  in.get("contact/particle_surface_held_depth", depths);
+  if (ids.size() != depths.size())
+    in.refuse("datasets contact/particle_surface_held_id and _held_depth differ in length");
+  behind_.clear();
+  for (std::size_t k = 0; k < ids.size(); ++k) behind_.emplace_back(ids[k], depths[k]);
 }
 
 template class ParticleSurfaceContact<2>;

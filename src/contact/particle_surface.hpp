@@ -15,12 +15,14 @@
 //   continuous as a particle slides from one facet to the next over an edge: frictionless
 //   contact conserves energy, and that energy is the stage's `contact` term.
 // - A particle counts against a facet only if at the start of the step it was in front of the
-//   facet's plane, or behind it by less than r: a particle beside a body, behind the plane of
-//   one of its side faces, is not taken for deep inside.
-// - The spring is that of the softer side, as between FEM bodies: k = penalty E s in 3D, E the
-//   lower Young's modulus of the particle's and the facet's bodies; in 2D E per metre (plane
-//   strain) or E r per radian (axisymmetric, r the particle's radius), so that k / m is that of
-//   the 3D ball.
+//   facet's plane, or no deeper behind it than its contact held it then (kept per particle id,
+//   and in the checkpoint): a particle beside a body, behind the plane of one of its side faces,
+//   is not taken for deep inside, nor one in front of a thin plate for behind its far face.
+// - The spring is that of the softer side, as between FEM bodies: k = penalty E m / (rho_0 s^2),
+//   E the lower Young's modulus of the particle's and the facet's bodies (a fluid's bulk
+//   modulus): E s in 3D, E per metre in plane strain, E r_0 per radian in an axisymmetric run
+//   (r_0 the particle's initial radius), so that k / m is that of the 3D ball and fixed for the
+//   particle (the spring energy's gradient is the force).
 // - Time step: Gershgorin row sums of the springs, 2 k / m on the particle and 2 k w_j / m_j on
 //   the facet's nodes, over every particle within one spacing of contact (contacts that start
 //   within the step are counted before they start), dt = cfl 2 / sqrt(max row).
@@ -55,9 +57,10 @@ class ParticleSurfaceContact final : public ContactStage<Dim> {
     bool axisymmetric = false;  // 2D: per radian, (r, z) = (x, y)
   };
   // `particles` and `surfaces` index the solvers passed to apply(); `bodyYoungs` is each deck
-  // body's Young's modulus, Pa.
+  // body's Young's modulus (Pa, > 0), `bodyDensity` its reference density (kg/m^3).
   ParticleSurfaceContact(std::vector<int> particles, std::vector<int> surfaces,
-                         std::vector<double> bodyYoungs, Options options);
+                         std::vector<double> bodyYoungs, std::vector<double> bodyDensity,
+                         Options options);
 
   std::string name() const override { return "particle_surface"; }
   void apply(const std::vector<BodySolver<Dim>*>& solvers, double time, double dt) override;
@@ -88,17 +91,20 @@ class ParticleSurfaceContact final : public ContactStage<Dim> {
   };
 
   std::vector<int> particles_, surfaces_;
-  std::vector<double> bodyYoungs_;
+  std::vector<double> bodyYoungs_, bodyDensity_;
   Options options_;
 
   std::vector<Facet> facets_;
   std::vector<std::pair<std::uint64_t, std::int32_t>> cells_;
-  std::vector<Hit> hits_;                         // per particle of one particle solver
-  std::vector<std::vector<Vec<Dim>>> nodeForce_;  // per surface solver, per point
-  std::vector<std::vector<double>> nodeRow_;      // per surface solver, per point: N/m
-  double maxRow_ = 0;                             // the largest row sum over mass, 1/s^2
-  double potential_ = 0;                          // the springs' energy, J
-  double frictionWork_ = 0;                       // dissipated by friction since the start, J
+  std::vector<Hit> hits_;
+  // (global id, depth behind its facet's plane, m) of each particle whose contact held it behind
+  // the plane at the end of the last step, by id (particles are re-sorted between steps).
+  std::vector<std::pair<std::int64_t, double>> behind_;  // per particle of one particle solver
+  std::vector<std::vector<Vec<Dim>>> nodeForce_;         // per surface solver, per point
+  std::vector<std::vector<double>> nodeRow_;             // per surface solver, per point: N/m
+  double maxRow_ = 0;                                    // the largest row sum over mass, 1/s^2
+  double potential_ = 0;                                 // the springs' energy, J
+  double frictionWork_ = 0;  // dissipated by friction since the start, J
   std::size_t contacts_ = 0;
   double seconds_ = 0;                 // spent in apply()
   Vec<Dim> force_ = Vec<Dim>::Zero();  // the particles' push on the surfaces, N (per m, per rad)

@@ -77,13 +77,22 @@ template <int Dim>
 SurfaceView<Dim> Solver<Dim>::surface() {
   if (surfaceDirty_) refreshSurface();
   if (stageVersion_ != surfaceVersion_) {
-    // A facet whose nodes all hold one velocity component lies on a symmetry (or fixed) plane,
-    // or on the axis: the other half of the model is there, not another body.
+    // A facet whose nodes all hold one velocity component d and share the coordinate x_d lies
+    // on a symmetry (or fixed) plane, or on the axis: the other half of the model is there, not
+    // another body. (Nodes held on two parallel planes do not share it.)
     stageFacets_.clear();
     for (const auto& t : surfaceTri_) {
       std::uint8_t shared = kAll;
       for (const int a : t) shared &= constraint_[a];
-      if (!shared) stageFacets_.push_back(t);
+      bool onPlane = false;
+      for (int d = 0; d < Dim; ++d) {
+        if (!(shared >> d & 1)) continue;
+        bool same = true;
+        for (const int a : t)
+          same = same && std::abs(x_[a][d] - x_[t[0]][d]) <= 1e-6 * nodeSize_[t[0]];
+        onPlane = onPlane || same;
+      }
+      if (!onPlane) stageFacets_.push_back(t);
     }
     stageVersion_ = surfaceVersion_;
   }

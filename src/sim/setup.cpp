@@ -140,8 +140,15 @@ Simulation<Dim> buildSimulation(const Config& cfg) {
     if (it == groups.end()) it = groups.insert(groups.end(), {name, {}});
     it->second.push_back(static_cast<int>(b));
   }
-  // Solvers meet through contact stages (the deck refuses a mix that none joins): particles
-  // (SPH) meet the surfaces of meshed bodies (FEM) through contact/particle_surface.hpp.
+  // Solvers meet through contact stages: particles (SPH) meet the surfaces of meshed bodies
+  // (FEM) through contact/particle_surface.hpp. The deck refuses a mix that no stage joins (at
+  // the body's line); a Config built otherwise is refused here.
+  for (const auto& [name, members] : groups)
+    if (groups.size() > 1 && name != "sph" && name != "fem")
+      throw InputError("bodies of solver " + name +
+                           " share this run with another solver's, but no contact between those "
+                           "solvers exists yet (solvers sph and fem meet through contact)",
+                       cfg.bodies[members[0]].where);
   Simulation<Dim> sim;
   std::int64_t firstId = 0;
   std::vector<int> particles, surfaces;
@@ -157,17 +164,24 @@ Simulation<Dim> buildSimulation(const Config& cfg) {
   }
   if constexpr (Dim >= 2) {
     if (!particles.empty() && !surfaces.empty()) {
-      std::vector<double> youngs;
+      std::vector<double> youngs, density;
       for (const BodyConfig& b : cfg.bodies) {
         const Material& m = cfg.materials[b.material];
         const double K = m.bulkModulus(), G = m.shearModulus();
-        youngs.push_back(K > 0 && G > 0 ? 9 * K * G / (3 * K + G) : K);
+        const double E = K > 0 && G > 0 ? 9 * K * G / (3 * K + G) : K;
+        if (!(E > 0))
+          throw InputError("body '" + b.name +
+                               "' meets the other solver's bodies through contact, "
+                               "whose spring needs a positive elastic modulus; its material has "
+                               "none at its reference state",
+                           b.where);
+        youngs.push_back(E), density.push_back(m.rho0);
       }
       typename ParticleSurfaceContact<Dim>::Options o;
       o.penalty = cfg.fem.contactPenalty, o.friction = cfg.fem.contactFriction;
       o.cfl = cfg.fem.cfl, o.axisymmetric = cfg.axisymmetric;
-      sim.addContact(
-          std::make_unique<ParticleSurfaceContact<Dim>>(particles, surfaces, std::move(youngs), o));
+      sim.addContact(std::make_unique<ParticleSurfaceContact<Dim>>(
+          particles, surfaces, std::move(youngs), std::move(density), o));
     }
   }
   return sim;
