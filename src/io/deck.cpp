@@ -133,6 +133,18 @@ void checkSolverMix(const Config& cfg) {
                            "fem meet through contact)",
                        f.where);
     }
+  // SPH and FEM bodies meet through the particle-surface contact, whose spring is the softer
+  // body's Young's modulus: every body of such a run needs one.
+  bool sph = false, fem = false;
+  for (const auto& b : cfg.bodies) sph |= b.solver == "sph", fem |= b.solver == "fem";
+  if (!(sph && fem)) return;
+  for (const auto& b : cfg.bodies)
+    if (!(cfg.materials[b.material].youngsModulus() > 0))
+      throw InputError("body '" + b.name + "' (solver " + b.solver +
+                           ") meets the other solver's bodies through contact, whose spring needs "
+                           "a positive elastic modulus; its material (" +
+                           cfg.materials[b.material].name + ") has none at its reference state",
+                       b.where);
 }
 
 void readSph(const YamlReader& r, const YAML::Node& n, sph::Options& o) {

@@ -313,4 +313,10 @@ double MaterialModel::bulkModulus() const {
   return std::visit([](const auto& m) { return m.bulkModulus(); }, eos);
 }
 
+double MaterialModel::youngsModulus() const {
+  const double K = bulkModulus(), G = shearModulus();
+  if (!(K > 0)) return 0.0;
+  return G > 0 ? 9 * K * G / (3 * K + G) : K;
+}
+
 }  // namespace shatter

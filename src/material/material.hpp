@@ -46,6 +46,9 @@ class MaterialModel {
   double pressure(double rho, double e) const;
   double shearModulus() const;
   double bulkModulus() const;
+  // Young's modulus at the reference state, 9 K G / (3 K + G); the bulk modulus K of a fluid
+  // (G = 0), and 0 where K is not positive (an ideal gas at rest has no modulus).
+  double youngsModulus() const;
   bool isFluid() const { return std::holds_alternative<NoStrength>(strength); }
 };
 

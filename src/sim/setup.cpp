@@ -167,14 +167,7 @@ Simulation<Dim> buildSimulation(const Config& cfg) {
       std::vector<double> youngs, density;
       for (const BodyConfig& b : cfg.bodies) {
         const Material& m = cfg.materials[b.material];
-        const double K = m.bulkModulus(), G = m.shearModulus();
-        const double E = K > 0 && G > 0 ? 9 * K * G / (3 * K + G) : K;
-        if (!(E > 0))
-          throw InputError("body '" + b.name +
-                               "' meets the other solver's bodies through contact, "
-                               "whose spring needs a positive elastic modulus; its material has "
-                               "none at its reference state",
-                           b.where);
+        const double E = m.youngsModulus();  // positive: the deck checks (checkSolverMix)
         youngs.push_back(E), density.push_back(m.rho0);
       }
       typename ParticleSurfaceContact<Dim>::Options o;
