@@ -69,6 +69,12 @@ foreach(script ${SHATTER_CLI_TESTS})
   # 77: the test cannot run here (e.g. mounting a tmpfs needs root) and is reported as skipped.
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 endforeach()
+# The longest command-line tests (minutes each) start first: without a timing record (a fresh
+# clone has none) ctest orders tests by COST, and a long test started last leaves a core idle.
+foreach(name test_fdem_trends test_resume test_fdem_resume test_tl_resume test_checkpoint_damage
+             test_wall_resume)
+  set_tests_properties(cli.${name} PROPERTIES COST 100)
+endforeach()
 
 # The deck fuzzer's short mode (300 mutated example decks, checked, some run a few steps); its
 # long mode runs locally: tests/fuzz/fuzz_decks.py build/shatter . --cases 10000 --seed 0.
@@ -76,7 +82,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME fuzz.decks
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_decks.py
                  $<TARGET_FILE:shatter> ${CMAKE_SOURCE_DIR} --cases 300)
-set_tests_properties(fuzz.decks PROPERTIES TIMEOUT 600)
+set_tests_properties(fuzz.decks PROPERTIES TIMEOUT 600 COST 50)
 
 if(SHATTER_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -13,7 +13,26 @@ if [ "${SHATTER_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake --build build-asan --target shatter_tests shatter
   export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
   export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
-  build-asan/shatter_tests --gtest_filter='-RubberRings.*:FlyerPlate.*:Fem.TaylorBar*:Fem2d.AxisymmetricTaylorBar*:Verney.*:ViscositySwitch.RodRebounds*:TotalLagrangian.AxisymmetricThinRod*:TotalLagrangian.AxisymmetricTaylorBar*'
+  # One shard of the tests per core, each on one thread (tests that compare thread counts set
+  # them themselves); a failing shard's log is printed whole.
+  filter='-RubberRings.*:FlyerPlate.*:Fem.TaylorBar*:Fem2d.AxisymmetricTaylorBar*:Verney.*:ViscositySwitch.RodRebounds*:TotalLagrangian.AxisymmetricThinRod*:TotalLagrangian.AxisymmetricTaylorBar*'
+  shards=$(nproc)
+  pids=()
+  for ((i = 0; i < shards; ++i)); do
+    OMP_NUM_THREADS=1 GTEST_TOTAL_SHARDS=$shards GTEST_SHARD_INDEX=$i \
+      build-asan/shatter_tests --gtest_filter="$filter" > "build-asan/shard_$i.log" 2>&1 &
+    pids+=($!)
+  done
+  failed=0
+  for ((i = 0; i < shards; ++i)); do
+    if wait "${pids[$i]}"; then
+      tail -n 2 "build-asan/shard_$i.log"
+    else
+      cat "build-asan/shard_$i.log"
+      failed=1
+    fi
+  done
+  [ "$failed" = 0 ] || { echo "sanitizer pass: failed"; exit 1; }
   for deck in tests/decks/bad/*.yaml; do
     bash tests/cli/bad_deck.sh build-asan/shatter "$deck" > /dev/null
   done

@@ -68,7 +68,8 @@ template <int Dim>
 ParticleSurfaceContact<Dim>::ParticleSurfaceContact(std::vector<int> particles,
                                                     std::vector<int> surfaces,
                                                     std::vector<double> bodyYoungs,
-                                                    std::vector<double> bodyDensity, Options options)
+                                                    std::vector<double> bodyDensity,
+                                                    Options options)
     : particles_(std::move(particles)),
       surfaces_(std::move(surfaces)),
       bodyYoungs_(std::move(bodyYoungs)),
@@ -280,8 +281,9 @@ std::vector<std::pair<std::string, double>> ParticleSurfaceContact<Dim>::history
   std::vector<std::pair<std::string, double>> h{{"contacts", static_cast<double>(contacts_)}};
   // Full-body force: per radian times 2 pi in an axisymmetric run (its radial part cancels
   // around the axis); per metre in plane strain.
+  const std::string unit = Dim == 3 || options_.axisymmetric ? "N" : "N_per_m";
   for (int d = 0; d < Dim; ++d)
-    h.emplace_back(std::string("force_") + "xyz"[d] + "_N",
+    h.emplace_back(std::string("force_") + "xyz"[d] + "_" + unit,
                    options_.axisymmetric && d == 0 ? 0.0 : force_[d] * fullBody());
   return h;
 }

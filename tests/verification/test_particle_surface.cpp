@@ -78,7 +78,8 @@ Plates runPlates(const std::string& deck) {
     gauge.sample(sim, dt);
     // Kick-drift-kick: each step's impulse is dt times the mean of the forces at its ends.
     for (const auto& [name, value] : sim.contacts()[0]->history())
-      if (name == "force_y_N") impulse += 0.5 * dt * (forceBefore + value), forceBefore = value;
+      if (name.starts_with("force_y_"))
+        impulse += 0.5 * dt * (forceBefore + value), forceBefore = value;
     out.worstExchange =
         std::max(out.worstExchange,
                  std::abs(fem.energy().momentum[1] - fem0 - impulse) / std::abs(e0.momentum[1]));
@@ -153,8 +154,8 @@ fem: {contact_friction: )" + std::to_string(mu) +
       const double dt = sim.dt();
       sim.step();
       for (const auto& [name, value] : sim.contacts()[0]->history()) {
-        if (name == "force_x_N") tangential += dt * value;
-        if (name == "force_y_N") normal += dt * value;
+        if (name.starts_with("force_x_")) tangential += dt * value;
+        if (name.starts_with("force_y_")) normal += dt * value;
       }
       const auto e = sim.energy();
       worstMomentum = std::max(worstMomentum, (e.momentum - e0.momentum).norm() / e0.momentumScale);
