@@ -7,7 +7,7 @@
 # seed 001 studied with Abaqus's element deletion (below it the run slowed and the projectile's
 # velocity history changed). At 1.5 mm the quarter panel holds 102 x 102 x 18 = 187 272 hex8
 # elements, the seed's C3D8R panel. Seed 001: residual velocity 88 m/s (experiment), 92 m/s
-# (Abaqus FEM), 138 m/s (Abaqus SPH). The README's V2 section gives this run's result and its
+# (Abaqus FEM, without element deletion), 138 m/s (Abaqus SPH). The README's V2 section gives this run's result and its
 # sensitivity to mesh size and erosion strain.
 #   build/shatter run examples/sphere-through-geopolymer-panel-fem.yaml
 problem: sphere-through-geopolymer-panel-fem
