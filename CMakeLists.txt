@@ -72,7 +72,7 @@ endforeach()
 # The longest command-line tests (minutes each) start first: without a timing record (a fresh
 # clone has none) ctest orders tests by COST, and a long test started last leaves a core idle.
 foreach(name test_fdem_trends test_resume test_fdem_resume test_tl_resume test_checkpoint_damage
-             test_wall_resume)
+             test_wall_resume test_fem_particles_resume)
   set_tests_properties(cli.${name} PROPERTIES COST 100)
 endforeach()
 

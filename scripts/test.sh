@@ -26,7 +26,7 @@ if [ "${SHATTER_SKIP_SANITIZERS:-0}" != 1 ]; then
   failed=0
   for ((i = 0; i < shards; ++i)); do
     if wait "${pids[$i]}"; then
-      tail -n 2 "build-asan/shard_$i.log"
+      grep -E '^\[==========\] .* ran|^\[  PASSED  \]' "build-asan/shard_$i.log" || true
     else
       cat "build-asan/shard_$i.log"
       failed=1

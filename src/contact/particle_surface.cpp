@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "geometry/cell_key.hpp"
 
@@ -121,7 +122,12 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
       facets_.push_back(facet);
     }
   }
-  if (facets_.empty()) return;
+  // Released particles pressed into a facet at the end of this step, with their penetration.
+  std::vector<std::pair<std::int64_t, double>> pressed;
+  if (facets_.empty()) {
+    pressed_.clear();
+    return;
+  }
 
   for (const int ps : particles_) {
     const PointView<Dim> p = solvers[ps]->points();
@@ -149,7 +155,14 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
     for (std::int64_t i = 0; i < n; ++i) {
       const V x = p.position(i);
       if ((x.array() < boxLo.array()).any() || (x.array() > boxHi.array()).any()) continue;
-      const double s = p.cellSize(i), r = 0.5 * s;
+      const double s = p.cellSize(i);
+      const bool released = p.id[i] >= kReleasedIdBase;
+      double r = 0.5 * s;
+      if (released && !radius_.empty()) {
+        const auto it = std::lower_bound(radius_.begin(), radius_.end(),
+                                         std::pair<std::int64_t, double>{p.id[i], -1.0});
+        if (it != radius_.end() && it->first == p.id[i]) r = it->second;
+      }
       const V before = x - dt * p.velocity(i);  // the centre at the start of the step
       // How far behind its facet's plane its contact held it last step (0 if none), m.
       double held = 0;
@@ -204,6 +217,20 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
             }
           }
       if (best.facet < 0) continue;
+      if (released && best.d < r) {
+        // Its penetration may grow from the last step's by no more than its approach to the
+        // facet's nearest point within this step.
+        double before = 0;
+        const auto it = std::lower_bound(pressed_.begin(), pressed_.end(),
+                                         std::pair<std::int64_t, double>{p.id[i], -1.0});
+        if (it != pressed_.end() && it->first == p.id[i]) before = it->second;
+        const PointView<Dim>& q = nodes[facets_[best.facet].solver];
+        V rel = p.velocity(i);
+        for (int j = 0; j < Dim; ++j)
+          rel -= best.weight[j] * q.velocity(facets_[best.facet].node[j]);
+        const double allowed = before + rel.norm() * dt;
+        if (r - best.d > allowed) best.r = best.d + allowed, best.shrunk = true;
+      }
       const Facet& f = facets_[best.facet];
       const int bodyP = p.body(i), bodyF = nodes[f.solver].body(f.node[0]);
       const double E = std::min(bodyYoungs_[bodyP], bodyYoungs_[bodyF]);
@@ -214,9 +241,12 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
 
     // Forces and springs in particle order: the same on any number of threads.
     behind_.clear();
+    const std::size_t kept = radius_.size();
     for (std::size_t i = 0; i < p.count; ++i) {
       const Hit& h = hits_[i];
       if (h.facet < 0) continue;
+      if (h.shrunk) radius_.emplace_back(p.id[i], h.r);
+      if (p.id[i] >= kReleasedIdBase && h.d < h.r) pressed.emplace_back(p.id[i], h.r - h.d);
       const Facet& f = facets_[h.facet];
       maxRow_ = std::max(maxRow_, 2 * h.k / p.m(i));
       for (int j = 0; j < Dim; ++j) nodeRow_[f.solver][f.node[j]] += 2 * h.k * h.weight[j];
@@ -251,7 +281,21 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
       if (h.d < 0) behind_.emplace_back(p.id[i], -h.d);
     }
     std::sort(behind_.begin(), behind_.end());
+    // A shrunk radius replaces the one kept for that id (it is smaller).
+    std::sort(radius_.begin() + static_cast<std::ptrdiff_t>(kept), radius_.end());
+    std::inplace_merge(radius_.begin(), radius_.begin() + static_cast<std::ptrdiff_t>(kept),
+                       radius_.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<std::pair<std::int64_t, double>> merged;
+    for (const auto& e : radius_)
+      if (merged.empty() || merged.back().first != e.first)
+        merged.push_back(e);
+      else
+        merged.back().second = std::min(merged.back().second, e.second);
+    radius_ = std::move(merged);
   }
+  std::sort(pressed.begin(), pressed.end());
+  pressed_ = std::move(pressed);
   for (std::size_t s = 0; s < surfaces_.size(); ++s) {
     const MotionView<Dim> motion = solvers[surfaces_[s]]->motion();
     for (std::size_t j = 0; j < nodes[s].count; ++j) {
@@ -288,16 +332,51 @@ std::vector<std::pair<std::string, double>> ParticleSurfaceContact<Dim>::history
   return h;
 }
 
+namespace {
+
+using IdValues = std::vector<std::pair<std::int64_t, double>>;
+
+// (id, value) pairs as the datasets contact/particle_surface_<name>_id and _<name>_<value>.
+void putPairs(ArchiveWriter& out, const std::string& name, const std::string& value,
+              const IdValues& pairs) {
+  std::vector<std::int64_t> ids;
+  std::vector<double> values;
+  for (const auto& [id, v] : pairs) ids.push_back(id), values.push_back(v);
+  out.put("contact/particle_surface_" + name + "_id", ids);
+  out.put("contact/particle_surface_" + name + "_" + value, values);
+}
+
+// Reads what putPairs() wrote; refuses pairs not sorted by id or a value that `valid` refuses
+// (`what` says what a valid value is).
+template <class Valid>
+IdValues getPairs(const ArchiveReader& in, const std::string& name, const std::string& value,
+                  Valid valid, const std::string& what) {
+  const std::string ids = "contact/particle_surface_" + name + "_id",
+                    values = "contact/particle_surface_" + name + "_" + value;
+  std::vector<std::int64_t> id;
+  std::vector<double> v;
+  in.get(ids, id);
+  in.get(values, v);
+  if (id.size() != v.size()) in.refuse("datasets " + ids + " and " + values + " differ in length");
+  IdValues pairs;
+  for (std::size_t k = 0; k < id.size(); ++k) {
+    if (!valid(v[k])) in.refuse("dataset " + values + " holds a value that is not " + what);
+    if (k > 0 && id[k] <= id[k - 1]) in.refuse("dataset " + ids + " is not sorted");
+    pairs.emplace_back(id[k], v[k]);
+  }
+  return pairs;
+}
+
+}  // namespace
+
 template <int Dim>
 void ParticleSurfaceContact<Dim>::save(ArchiveWriter& out) const {
   std::vector<double> state{potential_, maxRow_, static_cast<double>(contacts_), frictionWork_};
   for (int d = 0; d < Dim; ++d) state.push_back(force_[d]);
   out.put("contact/particle_surface", state);
-  std::vector<std::int64_t> ids;
-  std::vector<double> depths;
-  for (const auto& [id, depth] : behind_) ids.push_back(id), depths.push_back(depth);
-  out.put("contact/particle_surface_held_id", ids);
-  out.put("contact/particle_surface_held_depth", depths);
+  putPairs(out, "held", "depth", behind_);
+  putPairs(out, "radius", "m", radius_);
+  putPairs(out, "pressed", "depth", pressed_);
 }
 
 template <int Dim>
@@ -311,14 +390,11 @@ void ParticleSurfaceContact<Dim>::restore(const ArchiveReader& in) {
   contacts_ = static_cast<std::size_t>(state[2]);
   frictionWork_ = state[3];
   for (int d = 0; d < Dim; ++d) force_[d] = state[4 + d];
-  std::vector<std::int64_t> ids;
-  std::vector<double> depths;
-  in.get("contact/particle_surface_held_id", ids);
-  in.get("contact/particle_surface_held_depth", depths);
-  if (ids.size() != depths.size())
-    in.refuse("datasets contact/particle_surface_held_id and _held_depth differ in length");
-  behind_.clear();
-  for (std::size_t k = 0; k < ids.size(); ++k) behind_.emplace_back(ids[k], depths[k]);
+  const auto positive = [](double v) { return v > 0 && std::isfinite(v); };
+  behind_ = getPairs(in, "held", "depth", positive, "a positive depth");
+  radius_ = getPairs(
+      in, "radius", "m", [](double v) { return std::isfinite(v); }, "a finite radius");
+  pressed_ = getPairs(in, "pressed", "depth", positive, "a positive depth");
 }
 
 template class ParticleSurfaceContact<2>;

@@ -35,6 +35,14 @@
 //   nearest point), no more than stops that sliding within the step, and the facet's nodes back
 //   by the same force; the work it dissipates, |f_t| |sliding speed| dt per step, is added to
 //   the contact term.
+// - A particle that another solver released (an eroded element become a particle; its id is
+//   kReleasedIdBase or above) is born among the surfaces around it, nearer to them than s / 2
+//   where the element was crushed, and may stand behind the plane of a facet that it did not
+//   come through until that facet turns. So its penetration r - d may grow from one step to the
+//   next by no more than its speed relative to the facet's nearest point times the step: where
+//   it would grow more, its radius shrinks to d + that bound, and no contact starts with a
+//   loaded spring (which would add energy). The radius only ever shrinks; it is kept per id, as
+//   is the penetration at the end of the step (both in the checkpoint).
 // - The surface's nodes are not pushed out of the particle bodies: an FE corner
 //   sharper than the particle spacing can slip between particles.
 #pragma once
@@ -85,9 +93,10 @@ class ParticleSurfaceContact final : public ContactStage<Dim> {
     int facet = -1;
     Vec<Dim> weight = Vec<Dim>::Zero();
     Vec<Dim> normal = Vec<Dim>::Zero();  // the push's direction, unit
-    double d = 0;  // distance of the centre from the facet (< 0: behind it), m
-    double k = 0;  // spring, N/m (per metre, per radian)
-    double r = 0;  // the particle's radius, m
+    double d = 0;         // distance of the centre from the facet (< 0: behind it), m
+    double k = 0;         // spring, N/m (per metre, per radian)
+    double r = 0;         // the particle's radius, m
+    bool shrunk = false;  // a released particle's radius shrank (see above)
   };
 
   std::vector<int> particles_, surfaces_;
@@ -100,11 +109,15 @@ class ParticleSurfaceContact final : public ContactStage<Dim> {
   // (global id, depth behind its facet's plane, m) of each particle whose contact held it behind
   // the plane at the end of the last step, by id (particles are re-sorted between steps).
   std::vector<std::pair<std::int64_t, double>> behind_;  // per particle of one particle solver
-  std::vector<std::vector<Vec<Dim>>> nodeForce_;         // per surface solver, per point
-  std::vector<std::vector<double>> nodeRow_;             // per surface solver, per point: N/m
-  double maxRow_ = 0;                                    // the largest row sum over mass, 1/s^2
-  double potential_ = 0;                                 // the springs' energy, J
-  double frictionWork_ = 0;  // dissipated by friction since the start, J
+  // Released particles: (id, radius, m) of those whose radius shrank below s / 2, and (id,
+  // penetration, m) of those pressed into a facet at the end of the last step; sorted by id.
+  std::vector<std::pair<std::int64_t, double>> radius_;
+  std::vector<std::pair<std::int64_t, double>> pressed_;
+  std::vector<std::vector<Vec<Dim>>> nodeForce_;  // per surface solver, per point
+  std::vector<std::vector<double>> nodeRow_;      // per surface solver, per point: N/m
+  double maxRow_ = 0;                             // the largest row sum over mass, 1/s^2
+  double potential_ = 0;                          // the springs' energy, J
+  double frictionWork_ = 0;                       // dissipated by friction since the start, J
   std::size_t contacts_ = 0;
   double seconds_ = 0;                 // spent in apply()
   Vec<Dim> force_ = Vec<Dim>::Zero();  // the particles' push on the surfaces, N (per m, per rad)

@@ -266,6 +266,7 @@ void Solver<Dim>::findWalls(double time, double dt) {
   for (std::size_t n = 0; n < x_.size(); ++n) {
     fWall_[n].setZero();
     wallRow_[n] = 0;
+    if (m_[n] == 0) continue;  // its elements became particles: nothing left to push
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       const Wall& wall = walls_[w];
       // Height above the wall on the material's side; < 0 behind it.

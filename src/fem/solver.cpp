@@ -38,6 +38,7 @@ Solver<Dim>::Solver(const Options& options, std::vector<Material> materials,
     const double K = m.bulkModulus(), G = m.shearModulus();
     youngs_.push_back(K > 0 && G > 0 ? 9 * K * G / (3 * K + G) : 0.0);
     erosion_ = erosion_ || m.erosion.any();
+    converts_ = converts_ || m.erosion.toParticles;
   }
   axisymmetric_ = Dim == 2 && options_.axisymmetric;
 }
@@ -410,6 +411,63 @@ void Solver<Dim>::elementForces(double time, double dt) {
     }
   }
   if (newlyEroded) surfaceDirty_ = true;
+  if (newlyEroded && converts_)
+    for (std::int64_t e = 0; e < ne; ++e)
+      if (eroded_[e] == 1 && materials_[material_[e]].erosion.toParticles) {
+        eroded_[e] = 2;
+        pending_.push_back(static_cast<std::int32_t>(e));
+      }
+}
+
+template <int Dim>
+double Solver<Dim>::nodeMass(std::size_t n) const {
+  double m = 0;
+  for (std::int32_t k = offsets_[n]; k < offsets_[n + 1]; ++k) {
+    const std::int32_t e = entries_[k] / kNodes;
+    if (eroded_[e] != 2) m += mass_[e] / nodesOf(e);
+  }
+  return m;
+}
+
+template <int Dim>
+std::vector<ReleasedPoint<Dim>> Solver<Dim>::release() {
+  std::vector<ReleasedPoint<Dim>> out;
+  if (pending_.empty()) return out;
+  std::vector<std::int32_t> touched;
+  for (const std::int32_t e : pending_) {
+    const int N = nodesOf(e);
+    const double share = mass_[e] / N;
+    ReleasedPoint<Dim> q;
+    double kinetic = 0;
+    for (int k = 0; k < N; ++k) {
+      const int a = hex_[e][k];
+      q.x += x_[a], q.v += v_[a];
+      kinetic += 0.5 * share * v_[a].squaredNorm();
+      touched.push_back(a);
+    }
+    q.x /= N, q.v /= N;
+    q.m = mass_[e], q.rho = rho_[e];
+    // The cell the particle stands for: its element's present volume (per radian: area r).
+    const double cell = axisymmetric_ ? q.m / (q.rho * q.x[0]) : q.m / q.rho;
+    q.spacing = Dim == 3 ? std::cbrt(cell) : std::sqrt(cell);
+    q.state = state_[e];
+    q.material = material_[e], q.body = body_[e];
+    q.id = kReleasedIdBase + e;
+    erodedEnergy_[e] = kinetic - 0.5 * q.m * q.v.squaredNorm();
+    out.push_back(q);
+  }
+  pending_.clear();
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  // The nodes keep their velocities; the forces they carry now move less mass. A node left
+  // without elements has no mass and stands still (it moves nothing and meets nothing).
+  for (const std::int32_t a : touched) {
+    const double old = m_[a];
+    m_[a] = nodeMass(a);
+    a_[a] = m_[a] > 0 ? V(a_[a] * (old / m_[a])) : V::Zero();
+    if (m_[a] == 0) v_[a].setZero();
+  }
+  return out;
 }
 
 template <int Dim>
@@ -428,7 +486,7 @@ void Solver<Dim>::gatherForces() {
     nodeDamage_[i] = damage;
     if (contactActive_) f += fContact_[i];
     if (!walls_.empty()) f += fWall_[i];
-    a_[i] = f / m_[i];
+    a_[i] = m_[i] > 0 ? V(f / m_[i]) : V::Zero();  // a node without elements (particles) has none
     for (int d = 0; d < Dim; ++d)
       if (constraint_[i] >> d & 1) a_[i][d] = 0;
   }
@@ -526,8 +584,8 @@ double Solver<Dim>::hourglassEnergy() const {
 
 template <int Dim>
 std::vector<std::string> Solver<Dim>::fieldNames() {
-  return {"velocity", "pressure",       "density",         "damage",
-          "stress",   "plastic_strain", "internal_energy", "body"};
+  return {"velocity",       "pressure",        "density", "damage", "stress",
+          "plastic_strain", "internal_energy", "body",    "eroded"};
 }
 
 template <int Dim>
@@ -579,6 +637,7 @@ std::vector<FieldView> Solver<Dim>::fields() const {
   out.push_back({"plastic_strain", "", 1, 1, true, {plastic, 1}, {}});
   out.push_back({"internal_energy", "J_per_kg", 1, 1, true, {energy, 1}, {}});
   out.push_back({"body", "", 1, 1, true, {}, {ints.data(), 1}});
+  // 0 live, 1 eroded (its mass on its nodes), 2 eroded into a particle.
   out.push_back({"eroded", "", 1, 1, true, {}, {ints.data() + ne, 1}});
   return out;
 }
@@ -648,6 +707,18 @@ void Solver<Dim>::restore(const ArchiveReader& in, double, double, long) {
     wallWork_ = work[0];
   }
   surfaceDirty_ = true;
+  pending_.clear();
+  for (std::size_t e = 0; e < hex_.size(); ++e)
+    if (eroded_[e] > 2 || (eroded_[e] == 2 && !materials_[material_[e]].erosion.toParticles))
+      in.refuse("dataset fem/eroded holds " + std::to_string(int(eroded_[e])) + " at element " +
+                std::to_string(e) + ", which its material cannot have");
+  // The lumped masses without the elements that became particles.
+  for (std::size_t n = 0; n < x_.size(); ++n)
+    for (std::int32_t k = offsets_[n]; k < offsets_[n + 1]; ++k)
+      if (eroded_[entries_[k] / kNodes] == 2) {
+        m_[n] = nodeMass(n);
+        break;
+      }
   // The published node density and damage follow from the restored elements.
   for (std::size_t e = 0; e < hex_.size(); ++e) damage_[e] = state_[e].damage;
   for (std::size_t i = 0; i < x_.size(); ++i) {
@@ -704,6 +775,9 @@ std::vector<std::pair<std::string, double>> Solver<Dim>::history() const {
       {"eroded_elements", count},
       {"eroded_energy_" + eunit, turn * energy},
       {"contacts", static_cast<double>(contacts_)}};
+  if (converts_)
+    h.emplace_back("eroded_to_particles",
+                   static_cast<double>(std::count(eroded_.begin(), eroded_.end(), 2)));
   if (std::find(selfContact_.begin(), selfContact_.end(), 1) != selfContact_.end())
     h.emplace_back("self_contacts", static_cast<double>(selfContacts_));
   for (std::size_t w = 0; w < walls_.size(); ++w)

@@ -35,7 +35,15 @@
 // - Erosion: an element whose material's criteria (material/erosion.hpp: plastic strain, damage,
 //   principal strain lambda_max(F) - 1 with F = (1/V_0) sum_a x_a (x) dV_0/dX_a, or its stable
 //   step) are met is deleted: its forces and step leave the solution, its mass and momentum stay
-//   on its nodes, its internal energy is booked as eroded energy.
+//   on its nodes, its internal energy is booked as eroded energy. With `to_particles` it becomes
+//   an SPH particle at the end of the step instead (release()): the particle takes the element's
+//   mass, its nodes' mean velocity (their momentum shares, so momentum holds to round-off), its
+//   centre, its density and its material state (internal energy, stress, damage, history); its
+//   nodes lose its shares of their lumped mass, and a node left without elements has none and no
+//   longer moves anything. The kinetic energy of the element's motion about its mean velocity,
+//   sum_a (m_e / N) |v_a|^2 / 2 - m_e |v_mean|^2 / 2 >= 0, is booked as eroded energy. The
+//   particles meet the remaining surfaces through the particle-surface contact stage
+//   (contact/particle_surface.hpp); their global ids are kReleasedIdBase + the element's index.
 // - Contact between bodies: a surface node (of an exposed face of a live element) behind a
 //   surface triangle of another body (each exposed quad split in two), within half an element
 //   size and inside the triangle, is pushed out along the triangle's normal by
@@ -134,6 +142,7 @@ class Solver final : public BodySolver<Dim> {
   SurfaceView<Dim> surface() override;
   void save(ArchiveWriter& out) const override;
   void restore(const ArchiveReader& in, double time, double dt, long steps) override;
+  std::vector<ReleasedPoint<Dim>> release() override;
   EnergyTerms energy() const override;
   std::vector<std::pair<std::string, double>> history() const override;
   PhaseSeconds phaseSeconds() const override;
@@ -161,6 +170,9 @@ class Solver final : public BodySolver<Dim> {
   void elementForces(double time, double dt);
   void gatherForces();
   void checkState(double time) const;
+  // The lumped mass of node n: the shares of its elements that have not become particles,
+  // summed in the gather order (as set-up sums them).
+  double nodeMass(std::size_t n) const;
 
   Options options_;
   std::vector<Material> materials_;
@@ -188,8 +200,13 @@ class Solver final : public BodySolver<Dim> {
   std::vector<std::array<V, kNodes>> force_;
   std::vector<std::array<V, kModes>> hourglassQ_;  // the stiffness form's integrated Q_alpha
   std::vector<std::uint8_t> bad_;                  // 1 inverted, 2 non-finite stress or energy
-  std::vector<std::uint8_t> eroded_;               // 1: deleted by its material's criteria
-  std::vector<double> erodedEnergy_;               // its internal energy when it went, J
+  // 1: deleted by its material's criteria; 2: deleted and become a particle (to_particles).
+  std::vector<std::uint8_t> eroded_;
+  bool converts_ = false;              // a material's eroded elements become particles
+  std::vector<std::int32_t> pending_;  // elements become particles this step, not yet released
+  // Its internal energy when it went, J; for one that became a particle, the kinetic energy of
+  // its motion about its mean velocity (the particle took the internal energy).
+  std::vector<double> erodedEnergy_;
 
   // Contact (fem/contact.cpp): the surface facets (3D: two triangles per exposed face of a live
   // element; 2D: its exposed edges; outward), the nodes on them, and per surface node the facet it

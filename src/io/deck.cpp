@@ -133,9 +133,20 @@ void checkSolverMix(const Config& cfg) {
                            "fem meet through contact)",
                        f.where);
     }
+  // Finite elements that erode into particles become updated-Lagrangian SPH particles.
+  bool sph = false, fem = false;
+  for (const auto& b : cfg.bodies) {
+    if (b.solver != "fem" || !cfg.materials[b.material].erosion.toParticles) continue;
+    if (cfg.sph.totalLagrangian)
+      throw InputError("body '" + b.name +
+                           "' erodes into particles (erosion: to_particles), which move as "
+                           "updated-Lagrangian SPH: the deck's sph formulation is "
+                           "total-lagrangian",
+                       b.where);
+    sph = true;
+  }
   // SPH and FEM bodies meet through the particle-surface contact, whose spring is the softer
   // body's Young's modulus: every body of such a run needs one.
-  bool sph = false, fem = false;
   for (const auto& b : cfg.bodies) sph |= b.solver == "sph", fem |= b.solver == "fem";
   if (!(sph && fem)) return;
   for (const auto& b : cfg.bodies)

@@ -280,7 +280,8 @@ JointProperties readJoints(const YamlReader& r, const YAML::Node& n) {
 }
 
 ErosionCriteria readErosion(const YamlReader& r, const YAML::Node& n) {
-  r.allowKeys(n, {"plastic_strain", "damage", "principal_strain", "time_step"}, "erosion");
+  r.allowKeys(n, {"plastic_strain", "damage", "principal_strain", "time_step", "to_particles"},
+              "erosion");
   ErosionCriteria e;
   const double never = ErosionCriteria::kNever;
   e.plasticStrain = r.quantity(n, "plastic_strain", dim::none, Range{0.0, 1e3, true, false}, never);
@@ -288,6 +289,7 @@ ErosionCriteria readErosion(const YamlReader& r, const YAML::Node& n) {
   e.principalStrain =
       r.quantity(n, "principal_strain", dim::none, Range{0.0, 1e3, true, false}, never);
   e.timeStep = r.quantity(n, "time_step", dim::time, Range{0.0, 1.0, true, false}, 0.0);
+  if (n["to_particles"]) e.toParticles = r.boolean(n["to_particles"], "to_particles");
   if (!e.any())
     r.fail(n,
            "erosion needs at least one of plastic_strain, damage, "

@@ -44,7 +44,8 @@ sph::Solver<Dim> buildSolver(const Config& cfg, const std::vector<int>& bodies,
     std::size_t above = 0;
     for (const auto& l : lattices)
       for (const auto& x : l.points) above += x[bc.axis] > bc.position;
-    plane.side = 2 * above >= total ? 1 : -1;
+    // No particles yet (a solver that takes on eroded elements): its first particles decide.
+    plane.side = total == 0 ? 0 : 2 * above >= total ? 1 : -1;
     // The axis of an axisymmetric run: material lies at r > 0 whatever the lattice holds.
     if (cfg.axisymmetric && bc.axis == 0 && bc.position == 0) plane.side = 1;
     planes.push_back(plane);
@@ -140,6 +141,13 @@ Simulation<Dim> buildSimulation(const Config& cfg) {
     if (it == groups.end()) it = groups.insert(groups.end(), {name, {}});
     it->second.push_back(static_cast<int>(b));
   }
+  // Finite elements that erode into particles need a particle solver to take them on.
+  const bool toParticles = std::any_of(cfg.bodies.begin(), cfg.bodies.end(), [&](const auto& b) {
+    return b.solver == "fem" && cfg.materials[b.material].erosion.toParticles;
+  });
+  if (toParticles &&
+      std::none_of(groups.begin(), groups.end(), [](const auto& g) { return g.first == "sph"; }))
+    groups.emplace_back("sph", std::vector<int>{});
   // Solvers meet through contact stages: particles (SPH) meet the surfaces of meshed bodies
   // (FEM) through contact/particle_surface.hpp. The deck refuses a mix that no stage joins (at
   // the body's line); a Config built otherwise is refused here.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "solver/step_collapse.hpp"
 
@@ -32,10 +33,25 @@ void Simulation<Dim>::initialise() {
   }
   // The first drift's half kick uses these accelerations: they include contact, too.
   for (auto& c : contacts_) c->apply(raw_, time_, 0.0);
+  transfer(time_);
   dt_ = dtReference_ = nextStep();
   // A first step that is zero, subnormal or not finite (a body far below its resolution, a
   // material with no sound speed) would hang the run at t = 0.
   checkStepCollapse(dt_, dt_, time_);
+}
+
+template <int Dim>
+void Simulation<Dim>::transfer(double time) {
+  for (auto& s : solvers_) {
+    const auto released = s->release();
+    if (released.empty()) continue;
+    const auto to =
+        std::find_if(solvers_.begin(), solvers_.end(), [](const auto& t) { return t->adopts(); });
+    // The run's set-up adds a particle solver whenever a body's elements become particles.
+    if (to == solvers_.end())
+      throw std::logic_error("solver " + s->name() + " released points that no solver adopts");
+    (*to)->adopt(released, time);
+  }
 }
 
 template <int Dim>
@@ -51,6 +67,7 @@ void Simulation<Dim>::step() {
   for (auto& s : solvers_) s->evaluate(end, dt);
   for (auto& c : contacts_) c->apply(raw_, end, dt);
   for (auto& s : solvers_) s->kick(end, dt);
+  transfer(end);
   time_ = end;
   ++steps_;
   const double next = nextStep();

@@ -4,7 +4,8 @@
 // the contact stages act, every solver kicks. The step is the smallest stable step of all
 // solvers, shortened by the contact stages' springs: frequencies add as squares (a point's
 // Gershgorin row holds its own springs and the stage's), 1/dt^2 = 1/dt_solvers^2 + sum
-// 1/dt_stage^2.
+// 1/dt_stage^2. At the end of a step, the points a solver released (eroded elements that become
+// particles) go to the solver that adopts them, before the next step is chosen.
 #pragma once
 #include <memory>
 #include <vector>
@@ -48,6 +49,7 @@ class Simulation {
 
  private:
   double nextStep() const;
+  void transfer(double time);
 
   std::vector<std::unique_ptr<BodySolver<Dim>>> solvers_;
   std::vector<std::unique_ptr<ContactStage<Dim>>> contacts_;

@@ -15,7 +15,11 @@ namespace {
 template <int Dim>
 std::unique_ptr<BodySolver<Dim>> buildSph(const Config& cfg, const std::vector<int>& bodies,
                                           std::int64_t firstId) {
-  return std::make_unique<sph::SphBodies<Dim>>(buildSolver<Dim>(cfg, bodies, firstId));
+  auto solver = std::make_unique<sph::SphBodies<Dim>>(buildSolver<Dim>(cfg, bodies, firstId));
+  // Finite elements of materials that erode into particles become this solver's particles.
+  for (const auto& b : cfg.bodies)
+    if (b.solver == "fem" && cfg.materials[b.material].erosion.toParticles) solver->setAdopts(true);
+  return solver;
 }
 
 template <int Dim>

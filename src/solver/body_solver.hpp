@@ -11,13 +11,31 @@
 // as named datasets (solver/archive.hpp), and reports its energy terms.
 #pragma once
 #include <algorithm>
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "material/point.hpp"
 #include "solver/archive.hpp"
 #include "solver/published.hpp"
 
 namespace shatter {
+
+// Global ids of released points (below) start here, above any id a deck's bodies can reach.
+inline constexpr std::int64_t kReleasedIdBase = std::int64_t{1} << 40;
+
+// A point that one solver lets go of and another takes on: a finite element that erodes into
+// an SPH particle. Mass follows the run's geometry (per metre in plane strain, per radian in an
+// axisymmetric run); `spacing` is the size of the cell it stands for, (m / rho)^(1/Dim)
+// (axisymmetric: (m / (rho r))^(1/2)).
+template <int Dim>
+struct ReleasedPoint {
+  Vec<Dim> x = Vec<Dim>::Zero(), v = Vec<Dim>::Zero();
+  double m = 0, rho = 0, spacing = 0;
+  PointState state;
+  int material = 0, body = 0;
+  std::int64_t id = 0;  // kReleasedIdBase or above; no other point of the run holds it
+};
 
 // Energies (J; J per metre in 2D, per m^2 in 1D) and momentum of a solver's bodies.
 // A solver with joints or contact springs (FDEM) also reports the energy its joints hold
@@ -113,6 +131,15 @@ class BodySolver {
   // Restores the state saved by save() at `time` (s), whose next step was `dt` (s), after
   // `steps` steps; the next step continues bit for bit.
   virtual void restore(const ArchiveReader& in, double time, double dt, long steps) = 0;
+
+  // The points this solver let go of since the last call (FEM: elements eroded into
+  // particles), already taken out of its own bodies, in a fixed order. The run hands them, at
+  // the end of the step, to the solver that adopts() them (sim/simulation.cpp).
+  virtual std::vector<ReleasedPoint<Dim>> release() { return {}; }
+  // Whether this solver takes on other solvers' released points (SPH: as particles), and
+  // takes them at the end-of-step `time`.
+  virtual bool adopts() const { return false; }
+  virtual void adopt(const std::vector<ReleasedPoint<Dim>>& /*points*/, double /*time*/) {}
 
   virtual EnergyTerms energy() const = 0;
   // Named scalars of the solver's state (FDEM: broken joints, crack length), recorded with the

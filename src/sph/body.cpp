@@ -93,13 +93,22 @@ void SphBodies<Dim>::save(ArchiveWriter& out) const {
 template <int Dim>
 void SphBodies<Dim>::restore(const ArchiveReader& in, double time, double dt, long steps) {
   auto& p = solver_.particles();
-  // The deck builds the same particles every time, so its checkpoint holds as many; indices
-  // into the materials and bodies are checked before any loop uses them.
-  const std::size_t built = p.nReal;
+  // The deck builds the same particles every time, so its checkpoint holds as many (or more,
+  // where eroded elements became particles); indices into the materials and bodies are checked
+  // before any loop uses them.
+  std::vector<Vec<Dim>> x;
+  in.get("sph/x", x);
+  const std::size_t built = p.nReal, rows = x.size();
+  if (rows < built || (rows != built && !adopts_))
+    in.refuse("dataset 'sph/x' has " + std::to_string(rows) + " rows; the deck builds " +
+              std::to_string(built) + " SPH particles" +
+              (adopts_ ? " and eroded elements add more" : ""));
   const auto check = [&](const char* name, const auto& f) {
-    if (f.size() != built)
+    if (f.size() != rows)
       in.refuse("dataset 'sph/" + std::string(name) + "' has " + std::to_string(f.size()) +
-                " rows; the deck builds " + std::to_string(built) + " SPH particles");
+                " rows; " +
+                (adopts_ ? "dataset 'sph/x' has " + std::to_string(rows)
+                         : "the deck builds " + std::to_string(rows) + " SPH particles"));
   };
   p.forEachSharedField([&](const char* name, auto& f) {
     in.get("sph/" + std::string(name), f);
@@ -110,11 +119,11 @@ void SphBodies<Dim>::restore(const ArchiveReader& in, double time, double dt, lo
     check(name, f);
   });
   const auto materials = static_cast<std::int32_t>(solver_.materials().size());
-  for (std::size_t i = 0; i < built; ++i)
+  for (std::size_t i = 0; i < rows; ++i)
     if (p.material[i] < 0 || p.material[i] >= materials || p.body[i] < 0)
       in.refuse("dataset 'sph/material' or 'sph/body' has an index out of range at particle " +
                 std::to_string(i));
-  p.nReal = built;
+  p.nReal = rows;
   std::vector<double> v;
   in.get("sph/budgets", v);
   if (v.size() != 9)
@@ -124,7 +133,7 @@ void SphBodies<Dim>::restore(const ArchiveReader& in, double time, double dt, lo
     std::vector<double> volumes;
     in.get("sph/reference_volume", volumes);
     check("reference_volume", volumes);
-    for (std::size_t i = 0; i < built; ++i)
+    for (std::size_t i = 0; i < rows; ++i)
       if (!(volumes[i] > 0))
         in.refuse("dataset 'sph/reference_volume' is not positive at particle " +
                   std::to_string(i));

@@ -31,6 +31,13 @@ class SphBodies final : public BodySolver<Dim> {
   std::vector<std::pair<std::string, double>> history() const override;
   PhaseSeconds phaseSeconds() const override;
   std::size_t memoryBytes() const override { return solver_.memoryBytes(); }
+  // Whether the run's finite elements erode into particles that this solver takes on (set-up
+  // says so; the particle count then grows, and a checkpoint may hold more than the deck builds).
+  void setAdopts(bool adopts) { adopts_ = adopts; }
+  bool adopts() const override { return adopts_; }
+  void adopt(const std::vector<ReleasedPoint<Dim>>& points, double time) override {
+    solver_.adopt(points, time);
+  }
 
   Solver<Dim>& solver() { return solver_; }
   const Solver<Dim>& solver() const { return solver_; }
@@ -40,6 +47,7 @@ class SphBodies final : public BodySolver<Dim> {
 
  private:
   Solver<Dim> solver_;
+  bool adopts_ = false;
   mutable std::vector<double> stress_;  // sigma per particle, filled when fields() is called
 };
 

@@ -295,6 +295,11 @@ void Solver<Dim>::restoreClock(double time, double dt, long steps, long lastSort
                                const Budgets& budgets) {
   time_ = time, dt_ = dtReference_ = dt, steps_ = steps, lastSort_ = lastSort;
   buildTime_ = buildTime, budgets_ = budgets;
+  settlePlaneSides();
+  if (p_.nReal == 0) {
+    placePlanes(time);
+    return;
+  }
   placePlanes(buildTime);
   p_.gradV.assign(p_.nReal, Mat<Dim>::Zero());
   p_.muMax.assign(p_.nReal, 0.0);
@@ -331,7 +336,44 @@ void Solver<Dim>::moveGhosts() {
 }
 
 template <int Dim>
+void Solver<Dim>::settlePlaneSides() {
+  if (p_.nReal == 0) return;
+  for (auto& plane : planes_) {
+    if (plane.side != 0) continue;
+    std::size_t above = 0;
+    for (std::size_t i = 0; i < p_.nReal; ++i) above += p_.x[i][plane.axis] > plane.position;
+    plane.side = 2 * above >= p_.nReal ? 1 : -1;
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::adopt(const std::vector<ReleasedPoint<Dim>>& points, double time) {
+  if (points.empty()) return;
+  if (options_.totalLagrangian)
+    throw std::logic_error("a total-Lagrangian SPH solver cannot take on particles");
+  const auto t0 = Clock::now();
+  p_.resizeGhosts(p_.nReal);
+  const double alpha0 = options_.viscositySwitch ? options_.alphaMin : options_.alpha;
+  for (const auto& q : points) {
+    p_.addReal(q.x, q.v, q.m, q.rho, options_.hFactor * q.spacing, q.spacing, q.state, q.material,
+               q.body, q.id);
+    p_.alpha.back() = alpha0;
+    p_.cs.back() = materials_[q.material].soundSpeed(q.rho, q.state);
+    p_.gradV.push_back(Mat<Dim>::Zero());
+    p_.muMax.push_back(0.0);
+  }
+  settlePlaneSides();
+  placePlanes(time);
+  rebuildNeighbours(time);
+  times_.neighbours += since(t0);
+}
+
+template <int Dim>
 void Solver<Dim>::evaluate(double time, double dt) {
+  if (p_.nReal == 0) {  // a solver that adopts particles later
+    placePlanes(time);
+    return;
+  }
   if (options_.totalLagrangian) {
     evaluateTotalLagrangian(time, dt);
     return;

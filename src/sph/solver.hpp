@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "material/material.hpp"
+#include "solver/body_solver.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
@@ -94,7 +95,9 @@ struct MirrorPlane {
   int axis = 0;
   double position = 0;  // at t = 0, m
   bool noSlip = false;
-  int side = 1;  // +1: material lies at x[axis] > position
+  // +1: material lies at x[axis] > position. 0: not known yet (a solver that starts without
+  // particles and adopts some later): the first particles it holds decide, as at set-up.
+  int side = 1;
   bool stonewall = false;
   double velocity = 0;  // a stonewall's velocity along the axis, m/s
   double friction = 0;  // a stonewall's Coulomb friction coefficient
@@ -187,6 +190,10 @@ class Solver {
   void kick(double time, double dt);
   // The largest stable step of the current state, s.
   double stableStep() const;
+  // Appends particles that another solver released (finite elements that eroded), at the
+  // end-of-step `time`, and builds the neighbour lists from the current positions, which become
+  // the build positions (a resumed run rebuilds the same lists from those).
+  void adopt(const std::vector<ReleasedPoint<Dim>>& points, double time);
 
   double time() const { return time_; }
   double dt() const { return dt_; }
@@ -213,6 +220,7 @@ class Solver {
   bool needsRebuild() const;
   void rebuildNeighbours(double time);
   void placePlanes(double time);
+  void settlePlaneSides();  // sides still 0, from the real particles
   void reduceBudgets();
   void integrateBudgets(double dt);  // the work of the powers over dt
   void buildLists();                 // ghosts and neighbour lists from the current positions

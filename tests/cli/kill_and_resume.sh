@@ -20,3 +20,13 @@ kill_and_resume() {
   "$shatter" run "$deck" --resume "$dir" --threads 2 --no-plots 2> "$dir.resume.log" || { cat "$dir.resume.log"; exit 1; }
   grep "resumed at" "$dir.resume.log"
 }
+
+# expect_same DIR1 DIR2 WHAT FILE...: each FILE is byte for byte the same in DIR1 and DIR2 (exits
+# the test naming the file and WHAT otherwise).
+expect_same() {
+  local one=$1 two=$2 what=$3
+  shift 3
+  for f in "$@"; do
+    cmp "$one/$f" "$two/$f" || { echo "FAIL: $f differs $what"; exit 1; }
+  done
+}

@@ -268,5 +268,69 @@ TEST(ParticleSurface, SphereOntoAParticlePlate) {
   EXPECT_TRUE(one.x == two.x) << "1 and 2 threads differ";
 }
 
+// A steel rod at 800 m/s into a free aluminium plate (plane strain, no boundaries, so momentum is
+// conserved), the plate's elements eroding at a plastic strain of 0.5 into particles: the
+// particles take what the elements held, and the run keeps its mass to round-off, its momentum
+// to round-off and its energy within 1 % (the erosion balance). Each particle is one
+// element: the count matches the FEM solver's.
+TEST(ParticleSurface, ErodedElementsBecomeParticlesKeepingMassMomentumAndEnergy) {
+  const Config cfg = test::deckFromText(
+      "problem: fem-to-particles\ndimension: 2\nend_time: 6 us\n"
+      "bodies:\n"
+      "  rod:\n    solver: fem\n    material: s2-tool-steel-seed001\n"
+      "    resolution: 0.25 mm\n    box: {min: [-0.5 mm, 4.1 mm], max: [0.5 mm, 8 mm]}\n"
+      "    velocity: [0, -800 m/s]\n"
+      "  plate:\n    solver: fem\n"
+      "    material: {preset: aluminium-6061-mie-gruneisen, erosion: {plastic_strain: 0.5, "
+      "to_particles: true}}\n"
+      "    resolution: 0.25 mm\n    box: {min: [-3 mm, 0], max: [3 mm, 4 mm]}\n");
+  auto sim = buildSimulation<2>(cfg);
+  ASSERT_EQ(sim.solvers().size(), 2u);  // the FEM bodies and the particle solver they feed
+  ASSERT_EQ(sim.contacts().size(), 1u);
+  sim.initialise();
+  auto totalMass = [&] {
+    double m = 0;
+    for (const auto& s : sim.solvers())
+      for (std::size_t i = 0; i < s->points().count; ++i) m += s->points().m(i);
+    return m;
+  };
+  const double m0 = totalMass();
+  double plate0 = 0;
+  for (std::size_t i = 0; i < sim.solvers()[0]->points().count; ++i)
+    if (sim.solvers()[0]->points().body(i) == 1) plate0 += sim.solvers()[0]->points().m(i);
+  const EnergyTerms e0 = sim.energy();
+  double worstMomentum = 0;
+  while (sim.time() < cfg.endTime * (1 - 1e-12)) {
+    sim.limitStep(cfg.endTime - sim.time());
+    sim.step();
+    const EnergyTerms e = sim.energy();
+    worstMomentum = std::max(worstMomentum, (e.momentum - e0.momentum).norm() / e0.momentumScale);
+  }
+  const EnergyTerms e = sim.energy();
+  const BodySolver<2>& fem = *sim.solvers()[0];
+  const BodySolver<2>& sph = *sim.solvers()[1];
+  double converted = 0;
+  for (const auto& [name, value] : fem.history())
+    if (name == "eroded_to_particles") converted = value;
+  const auto p = sph.points();
+  double plateMass = 0;
+  for (std::size_t i = 0; i < p.count; ++i) {
+    EXPECT_EQ(p.body(i), 1);  // the plate's material, still the plate
+    EXPECT_GE(p.id[i], kReleasedIdBase);
+    plateMass += p.m(i);
+  }
+  std::printf(
+      "rod into an eroding plate: %zu particles from %.0f elements (%.2f %% of the plate's mass), "
+      "mass %.1e, momentum %.1e, energy %.2e (eroded %.2f %%, contact %.2f %% of the initial)\n",
+      p.count, converted, 100 * plateMass / plate0, std::abs(totalMass() - m0) / m0, worstMomentum,
+      std::abs(e.total() - e0.total()) / e0.total(), 100 * e.eroded / e0.total(),
+      100 * e.contact / e0.total());
+  EXPECT_GT(p.count, 20u);
+  EXPECT_EQ(double(p.count), converted);
+  EXPECT_LT(std::abs(totalMass() - m0), 1e-13 * m0);
+  EXPECT_LT(worstMomentum, 1e-12);
+  EXPECT_LT(std::abs(e.total() - e0.total()), 0.01 * e0.total());
+}
+
 }  // namespace
 }  // namespace shatter

@@ -1,0 +1,31 @@
+# Seed 001's shot with finite elements (examples/sphere-through-geopolymer-panel-fem.yaml), with
+# the panel's eroded elements turned into SPH particles instead of deleted (FE-to-SPH conversion):
+# each keeps its mass, momentum, internal energy and damaged material state, and goes on pushing
+# against the sphere and the panel through the particle-surface contact. The README's V2 section
+# compares it with deletion and with no erosion at all.
+#   build/shatter run examples/sphere-through-geopolymer-panel-fem-to-particles.yaml
+problem: sphere-through-geopolymer-panel-fem-to-particles
+dimension: 3
+end_time: 150 us
+bodies:
+  sphere:
+    material: s2-tool-steel-seed001
+    solver: fem
+    mesh: {type: unstructured}
+    resolution: 1.2 mm
+    sphere: {center: [0, 0, 33.5 mm], radius: 6.35 mm}
+    velocity: [0, 0, -483 m/s]
+  panel:
+    material: {preset: uhp-geopolymer-seed001, erosion: {plastic_strain: 1.5, to_particles: true}}
+    solver: fem
+    resolution: 1.5 mm
+    box: {min: [0, 0, 0], max: [152.5 mm, 152.5 mm, 27 mm]}
+boundaries:
+  - {type: symmetry, plane: x = 0}
+  - {type: symmetry, plane: y = 0}
+  - {type: fixed, plane: x = 152.5 mm}
+  - {type: fixed, plane: y = 152.5 mm}
+gauges:
+  sphere: {type: body-velocity, body: sphere}
+output: {every: 10 us, fields: [velocity, pressure, damage, plastic_strain, body]}
+fem: {hourglass: viscous, hourglass_coefficient: 0.1}

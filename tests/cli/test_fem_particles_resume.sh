@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Finite elements that erode into particles (a steel rod into an aluminium plate, plane strain):
+# 1 and 2 threads give bitwise equal gauges, energies, histories and final states, and a run
+# killed with SIGKILL after elements have become particles and resumed from its last checkpoint
+# ends bitwise equal to the uninterrupted one.
+set -u
+shatter=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+. "$root/tests/cli/kill_and_resume.sh"
+deck="$tmp/fem-to-particles.yaml"
+cat > "$deck" <<'DECK'
+problem: fem-to-particles-resume
+dimension: 2
+end_time: 8 us
+bodies:
+  rod:
+    solver: fem
+    material: s2-tool-steel-seed001
+    resolution: 0.125 mm
+    box: {min: [0, 4.1 mm], max: [1 mm, 8 mm]}
+    velocity: [0, -800 m/s]
+  plate:
+    solver: fem
+    material: {preset: aluminium-6061-mie-gruneisen, erosion: {plastic_strain: 0.5, to_particles: true}}
+    resolution: 0.125 mm
+    box: {min: [0, 0], max: [6 mm, 4 mm]}
+boundaries:
+  - {type: symmetry, plane: x = 0}
+gauges:
+  rod: {type: body-velocity, body: rod}
+output: {every: 2 us}
+checkpoint: {every_steps: 400}
+DECK
+"$shatter" run "$deck" --out "$tmp/one" --threads 1 --no-plots 2> "$tmp/one.log" || { cat "$tmp/one.log"; exit 1; }
+"$shatter" run "$deck" --out "$tmp/two" --threads 2 --no-plots 2> "$tmp/two.log" || { cat "$tmp/two.log"; exit 1; }
+files="final_state.h5 gauges/rod.csv energy.csv history.csv"
+expect_same "$tmp/one" "$tmp/two" "between 1 and 2 threads" $files
+# The elements that became particles, by the history's last row.
+converted=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "fem_eroded_to_particles") c = i }
+                     END { print $c }' "$tmp/two/history.csv")
+[ "${converted:-0}" -gt 100 ] || { echo "FAIL: only ${converted:-0} elements became particles"; exit 1; }
+echo "ok: 1 and 2 threads are bitwise equal ($converted elements became particles)"
+kill_and_resume "$shatter" "$deck" "$tmp/killed" 1 0.5
+expect_same "$tmp/two" "$tmp/killed" "after the resume" $files
+echo "ok: the resumed run is bitwise equal to the uninterrupted one"
