@@ -10,6 +10,12 @@ namespace {
 constexpr std::size_t kStateStride = sizeof(PointState) / sizeof(double);
 static_assert(sizeof(PointState) % sizeof(double) == 0, "PointState is made of doubles");
 
+// The address of `field` in the first particle's state, or nullptr while there are no particles
+// (a solver that takes on eroded elements later).
+const double* firstState(const std::vector<PointState>& s, double PointState::*field) {
+  return s.empty() ? nullptr : &(s.front().*field);
+}
+
 }  // namespace
 
 template <int Dim>
@@ -27,8 +33,9 @@ std::vector<FieldView> SphBodies<Dim>::fields() const {
     const Mat3 s = p.state[i].sigma();
     for (int k = 0; k < 9; ++k) stress_[9 * i + k] = s(k / 3, k % 3);
   }
-  auto state = [&](const double* first) { return Strided<double>{first, kStateStride}; };
-  const PointState* s0 = p.state.data();
+  auto state = [&](double PointState::*field) {
+    return Strided<double>{firstState(p.state, field), kStateStride};
+  };
   std::vector<FieldView> f;
   f.push_back({"velocity",
                "m_per_s",
@@ -37,12 +44,12 @@ std::vector<FieldView> SphBodies<Dim>::fields() const {
                false,
                {reinterpret_cast<const double*>(p.v.data()), Dim},
                {}});
-  f.push_back({"pressure", "Pa", 1, 1, false, state(&s0->p), {}});
+  f.push_back({"pressure", "Pa", 1, 1, false, state(&PointState::p), {}});
   f.push_back({"density", "kg_per_m3", 1, 1, false, {p.rho.data(), 1}, {}});
-  f.push_back({"damage", "", 1, 1, false, state(&s0->damage), {}});
+  f.push_back({"damage", "", 1, 1, false, state(&PointState::damage), {}});
   f.push_back({"stress", "Pa", 9, 9, false, {stress_.data(), 9}, {}});
-  f.push_back({"plastic_strain", "", 1, 1, false, state(&s0->eps_p), {}});
-  f.push_back({"internal_energy", "J_per_kg", 1, 1, false, state(&s0->e), {}});
+  f.push_back({"plastic_strain", "", 1, 1, false, state(&PointState::eps_p), {}});
+  f.push_back({"internal_energy", "J_per_kg", 1, 1, false, state(&PointState::e), {}});
   f.push_back({"body", "", 1, 1, false, {}, {p.body.data(), 1}});
   return f;
 }
@@ -58,7 +65,7 @@ PointView<Dim> SphBodies<Dim>::points() const {
   view.rho = {p.rho.data(), 1};
   view.h = {p.h.data(), 1};
   view.cellSize = {p.spacing.data(), 1};
-  view.damage = {&p.state.data()->damage, kStateStride};
+  view.damage = {firstState(p.state, &PointState::damage), kStateStride};
   view.body = {p.body.data(), 1};
   view.id = p.id.data();
   return view;
