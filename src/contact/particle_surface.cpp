@@ -122,9 +122,32 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
       facets_.push_back(facet);
     }
   }
+  // Last step's springs whose facet has left the surface since (`lost`): the energy a spring
+  // held and its particle's spring now no longer holds is eroded.
+  const auto keyOf = [](const Facet& f) {
+    std::array<std::int64_t, 4> key{f.solver, -1, -1, -1};
+    for (int j = 0; j < Dim; ++j) key[1 + j] = f.node[j];
+    return key;
+  };
+  std::vector<Spring> lost;
+  if (!springs_.empty()) {
+    std::vector<std::array<std::int64_t, 4>> present;
+    present.reserve(facets_.size());
+    for (const Facet& f : facets_) present.push_back(keyOf(f));
+    std::sort(present.begin(), present.end());
+    for (const Spring& sp : springs_)
+      if (!std::binary_search(present.begin(), present.end(), sp.facet)) lost.push_back(sp);
+    springs_.clear();
+  }
+  const auto lostSpring = [&](std::int64_t id) -> Spring* {
+    const auto it = std::lower_bound(lost.begin(), lost.end(), id,
+                                     [](const Spring& a, std::int64_t b) { return a.id < b; });
+    return it != lost.end() && it->id == id ? &*it : nullptr;
+  };
   // Released particles pressed into a facet at the end of this step, with their penetration.
   std::vector<std::pair<std::int64_t, double>> pressed;
   if (facets_.empty()) {
+    for (const Spring& sp : lost) erodedSprings_ += sp.energy;
     pressed_.clear();
     return;
   }
@@ -276,7 +299,11 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
       for (int d = 0; d < Dim; ++d) motion.a[Dim * i + d] += force[d] / p.m(i);
       for (int j = 0; j < Dim; ++j) nodeForce_[f.solver][f.node[j]] -= h.weight[j] * force;
       force_ -= force;
-      potential_ += 0.5 * h.k * penetration * penetration;
+      const double energy = 0.5 * h.k * penetration * penetration;
+      potential_ += energy;
+      springs_.push_back({p.id[i], energy, keyOf(f)});
+      if (Spring* was = lostSpring(p.id[i]))
+        erodedSprings_ += was->energy - energy, was->energy = 0;
       ++contacts_;
       if (h.d < 0) behind_.emplace_back(p.id[i], -h.d);
     }
@@ -294,6 +321,9 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
         merged.back().second = std::min(merged.back().second, e.second);
     radius_ = std::move(merged);
   }
+  for (const Spring& sp : lost) erodedSprings_ += sp.energy;  // no spring now
+  std::sort(springs_.begin(), springs_.end(),
+            [](const Spring& a, const Spring& b) { return a.id < b.id; });
   std::sort(pressed.begin(), pressed.end());
   pressed_ = std::move(pressed);
   for (std::size_t s = 0; s < surfaces_.size(); ++s) {
@@ -317,6 +347,7 @@ EnergyTerms ParticleSurfaceContact<Dim>::energy() const {
   EnergyTerms e;
   e.contact = (potential_ + frictionWork_) * fullBody();
   e.hasContact = true;
+  e.eroded = erodedSprings_ * fullBody();  // the FEM side, which erodes, adds the column
   return e;
 }
 
@@ -371,30 +402,63 @@ IdValues getPairs(const ArchiveReader& in, const std::string& name, const std::s
 
 template <int Dim>
 void ParticleSurfaceContact<Dim>::save(ArchiveWriter& out) const {
-  std::vector<double> state{potential_, maxRow_, static_cast<double>(contacts_), frictionWork_};
+  std::vector<double> state{potential_, maxRow_, static_cast<double>(contacts_), frictionWork_,
+                            erodedSprings_};
   for (int d = 0; d < Dim; ++d) state.push_back(force_[d]);
   out.put("contact/particle_surface", state);
   putPairs(out, "held", "depth", behind_);
   putPairs(out, "radius", "m", radius_);
   putPairs(out, "pressed", "depth", pressed_);
+  std::vector<std::int64_t> id, facet;
+  std::vector<double> energy;
+  for (const Spring& sp : springs_) {
+    id.push_back(sp.id), energy.push_back(sp.energy);
+    facet.insert(facet.end(), sp.facet.begin(), sp.facet.end());
+  }
+  out.put("contact/particle_surface_spring_id", id);
+  out.put("contact/particle_surface_spring_energy", energy);
+  out.put("contact/particle_surface_spring_facet", facet);
 }
 
 template <int Dim>
 void ParticleSurfaceContact<Dim>::restore(const ArchiveReader& in) {
   std::vector<double> state;
   in.get("contact/particle_surface", state);
-  if (state.size() != 4 + Dim)
+  if (state.size() != 5 + Dim)
     in.refuse("dataset contact/particle_surface holds " + std::to_string(state.size()) +
-              " values, not " + std::to_string(4 + Dim));
+              " values, not " + std::to_string(5 + Dim));
   potential_ = state[0], maxRow_ = state[1];
   contacts_ = static_cast<std::size_t>(state[2]);
-  frictionWork_ = state[3];
-  for (int d = 0; d < Dim; ++d) force_[d] = state[4 + d];
+  frictionWork_ = state[3], erodedSprings_ = state[4];
+  for (int d = 0; d < Dim; ++d) force_[d] = state[5 + d];
   const auto positive = [](double v) { return v > 0 && std::isfinite(v); };
   behind_ = getPairs(in, "held", "depth", positive, "a positive depth");
   radius_ = getPairs(
       in, "radius", "m", [](double v) { return std::isfinite(v); }, "a finite radius");
   pressed_ = getPairs(in, "pressed", "depth", positive, "a positive depth");
+  std::vector<std::int64_t> id, facet;
+  std::vector<double> energy;
+  in.get("contact/particle_surface_spring_id", id);
+  in.get("contact/particle_surface_spring_energy", energy);
+  in.get("contact/particle_surface_spring_facet", facet);
+  if (id.size() != energy.size())
+    in.refuse("datasets contact/particle_surface_spring_id and _energy differ in length");
+  if (facet.size() != 4 * energy.size())
+    in.refuse("dataset contact/particle_surface_spring_facet holds " +
+              std::to_string(facet.size()) + " values, not 4 per spring (" +
+              std::to_string(energy.size()) + " springs)");
+  springs_.clear();
+  for (std::size_t k = 0; k < energy.size(); ++k) {
+    if (!(energy[k] >= 0) || !std::isfinite(energy[k]))
+      in.refuse(
+          "dataset contact/particle_surface_spring_energy holds a value that is not a "
+          "finite energy of zero or more");
+    if (k > 0 && id[k] <= id[k - 1])
+      in.refuse("dataset contact/particle_surface_spring_id is not sorted");
+    Spring sp{id[k], energy[k], {}};
+    std::copy_n(facet.begin() + static_cast<std::ptrdiff_t>(4 * k), 4, sp.facet.begin());
+    springs_.push_back(sp);
+  }
 }
 
 template class ParticleSurfaceContact<2>;

@@ -43,6 +43,12 @@
 //   it would grow more, its radius shrinks to d + that bound, and no contact starts with a
 //   loaded spring (which would add energy). The radius only ever shrinks; it is kept per id, as
 //   is the penetration at the end of the step (both in the checkpoint).
+// - A facet that erosion removes takes its springs with it: the particle pressed into it meets
+//   the facet behind it next step, farther off or not at all, and the energy its spring held
+//   would be lost from the balance. Each loaded spring's particle, energy and facet (solver and
+//   nodes) are kept from one step to the next (and in the checkpoint). Where a spring's facet
+//   has left the surface, the energy it held less what its particle's spring holds now (against
+//   the next facet, or none) is booked as `eroded`, as an eroded element's internal energy is.
 // - The surface's nodes are not pushed out of the particle bodies: an FE corner
 //   sharper than the particle spacing can slip between particles.
 #pragma once
@@ -113,6 +119,15 @@ class ParticleSurfaceContact final : public ContactStage<Dim> {
   // penetration, m) of those pressed into a facet at the end of the last step; sorted by id.
   std::vector<std::pair<std::int64_t, double>> radius_;
   std::vector<std::pair<std::int64_t, double>> pressed_;
+  // The loaded springs at the end of the last step: particle id, energy (J, per metre, per
+  // radian) and facet (solver, nodes; -1 for a 2D facet's third), sorted by id.
+  struct Spring {
+    std::int64_t id = 0;
+    double energy = 0;
+    std::array<std::int64_t, 4> facet{};
+  };
+  std::vector<Spring> springs_;
+  double erodedSprings_ = 0;                      // the energy of springs whose facet eroded, J
   std::vector<std::vector<Vec<Dim>>> nodeForce_;  // per surface solver, per point
   std::vector<std::vector<double>> nodeRow_;      // per surface solver, per point: N/m
   double maxRow_ = 0;                             // the largest row sum over mass, 1/s^2

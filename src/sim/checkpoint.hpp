@@ -16,7 +16,7 @@ namespace shatter {
 // 3: a checksum on every dataset; 4: walls; 5: each SPH particle's viscosity coefficient;
 // 6: which bodies each interface gauge reached; 7: the SPH hourglass work and the
 // total-Lagrangian reference volumes.
-inline constexpr std::int64_t kCheckpointFormat = 7;
+inline constexpr std::int64_t kCheckpointFormat = 8;
 inline constexpr const char* kCheckpointFile = "state.h5";  // in OUT/checkpoint/
 
 // Writes `path` atomically (the previous checkpoint stays until the new one is complete).

@@ -268,6 +268,19 @@ TEST(ParticleSurface, SphereOntoAParticlePlate) {
   EXPECT_TRUE(one.x == two.x) << "1 and 2 threads differ";
 }
 
+// Steps `sim` to `endTime`; returns the largest drift of its momentum from e0's, relative to
+// e0's momentum scale.
+double runToEnd(Simulation<2>& sim, double endTime, const EnergyTerms& e0) {
+  double worst = 0;
+  while (sim.time() < endTime * (1 - 1e-12)) {
+    sim.limitStep(endTime - sim.time());
+    sim.step();
+    const EnergyTerms e = sim.energy();
+    worst = std::max(worst, (e.momentum - e0.momentum).norm() / e0.momentumScale);
+  }
+  return worst;
+}
+
 // A steel rod at 800 m/s into a free aluminium plate (plane strain, no boundaries, so momentum is
 // conserved), the plate's elements eroding at a plastic strain of 0.5 into particles: the
 // particles take what the elements held, and the run keeps its mass to round-off, its momentum
@@ -299,13 +312,7 @@ TEST(ParticleSurface, ErodedElementsBecomeParticlesKeepingMassMomentumAndEnergy)
   for (std::size_t i = 0; i < sim.solvers()[0]->points().count; ++i)
     if (sim.solvers()[0]->points().body(i) == 1) plate0 += sim.solvers()[0]->points().m(i);
   const EnergyTerms e0 = sim.energy();
-  double worstMomentum = 0;
-  while (sim.time() < cfg.endTime * (1 - 1e-12)) {
-    sim.limitStep(cfg.endTime - sim.time());
-    sim.step();
-    const EnergyTerms e = sim.energy();
-    worstMomentum = std::max(worstMomentum, (e.momentum - e0.momentum).norm() / e0.momentumScale);
-  }
+  const double worstMomentum = runToEnd(sim, cfg.endTime, e0);
   const EnergyTerms e = sim.energy();
   const BodySolver<2>& fem = *sim.solvers()[0];
   const BodySolver<2>& sph = *sim.solvers()[1];
@@ -330,6 +337,42 @@ TEST(ParticleSurface, ErodedElementsBecomeParticlesKeepingMassMomentumAndEnergy)
   EXPECT_LT(std::abs(totalMass() - m0), 1e-13 * m0);
   EXPECT_LT(worstMomentum, 1e-12);
   EXPECT_LT(std::abs(e.total() - e0.total()), 0.01 * e0.total());
+}
+
+// An SPH steel rod at 800 m/s into a free aluminium FEM plate (plane strain) whose elements
+// erode at a plastic strain of 0.5 and go: the particles press on facets that erosion then
+// removes, and each spring held against such a facet leaves the balance with it unless it is
+// booked as eroded. Without that booking this run loses 7.4 % of its energy; with it, the balance
+// closes within the 1 % for erosion, and momentum to round-off.
+TEST(ParticleSurface, SpringsOnErodedFacetsAreBookedAsEroded) {
+  const Config cfg = test::deckFromText(
+      "problem: sph-into-eroding-fem\ndimension: 2\nend_time: 6 us\n"
+      "bodies:\n"
+      "  rod:\n    material: s2-tool-steel-seed001\n"
+      "    resolution: 0.25 mm\n    box: {min: [-0.5 mm, 4.1 mm], max: [0.5 mm, 8 mm]}\n"
+      "    velocity: [0, -800 m/s]\n"
+      "  plate:\n    solver: fem\n"
+      "    material: {preset: aluminium-6061-mie-gruneisen, erosion: {plastic_strain: 0.5}}\n"
+      "    resolution: 0.25 mm\n    box: {min: [-3 mm, 0], max: [3 mm, 4 mm]}\n");
+  auto sim = buildSimulation<2>(cfg);
+  ASSERT_EQ(sim.contacts().size(), 1u);
+  sim.initialise();
+  const EnergyTerms e0 = sim.energy();
+  const double worstMomentum = runToEnd(sim, cfg.endTime, e0);
+  const EnergyTerms e = sim.energy();
+  const EnergyTerms springs = sim.contacts()[0]->energy();
+  double eroded = 0;
+  for (const auto& [name, value] : sim.solvers()[1]->history())
+    if (name == "eroded_elements") eroded = value;
+  std::printf(
+      "SPH rod into an eroding FEM plate: %.0f elements eroded, energy %.2e (eroded %.2f %% of "
+      "the initial, of which springs on eroded facets %.2f %%), momentum %.1e\n",
+      eroded, (e.total() - e0.total()) / e0.total(), 100 * e.eroded / e0.total(),
+      100 * springs.eroded / e0.total(), worstMomentum);
+  EXPECT_GT(eroded, 20);
+  EXPECT_GT(springs.eroded, 0.01 * e0.total());  // the booking matters here
+  EXPECT_LT(std::abs(e.total() - e0.total()), 0.01 * e0.total());
+  EXPECT_LT(worstMomentum, 1e-12);
 }
 
 }  // namespace
