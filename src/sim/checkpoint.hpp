@@ -15,7 +15,8 @@ namespace shatter {
 
 // 3: a checksum on every dataset; 4: walls; 5: each SPH particle's viscosity coefficient;
 // 6: which bodies each interface gauge reached; 7: the SPH hourglass work and the
-// total-Lagrangian reference volumes.
+// total-Lagrangian reference volumes; 8: the particle-surface contact's springs and the energy
+// of those lost with eroded facets.
 inline constexpr std::int64_t kCheckpointFormat = 8;
 inline constexpr const char* kCheckpointFile = "state.h5";  // in OUT/checkpoint/
 
