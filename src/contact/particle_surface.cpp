@@ -237,7 +237,8 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
       if (best.facet < 0) continue;
       if (released && best.d < r) {
         // Its penetration may grow from the last step's by no more than its approach to the
-        // facet's nearest point within this step.
+        // facet's nearest point within this step: the normal component of its velocity relative
+        // to that point (sliding along the facet does not change d).
         double before = 0;
         const auto it = std::lower_bound(pressed_.begin(), pressed_.end(),
                                          std::pair<std::int64_t, double>{p.id[i], -1.0});
@@ -246,7 +247,7 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
         V rel = p.velocity(i);
         for (int j = 0; j < Dim; ++j)
           rel -= best.weight[j] * q.velocity(facets_[best.facet].node[j]);
-        const double allowed = before + rel.norm() * dt;
+        const double allowed = before + std::max(0.0, -rel.dot(best.normal)) * dt;
         if (r - best.d > allowed) best.r = best.d + allowed, best.shrunk = true;
       }
       const Facet& f = facets_[best.facet];

@@ -39,9 +39,10 @@
 //   kReleasedIdBase or above) is born among the surfaces around it, nearer to them than s / 2
 //   where the element was crushed, and may stand behind the plane of a facet that it did not
 //   come through until that facet turns. So its penetration r - d may grow from one step to the
-//   next by no more than its speed relative to the facet's nearest point times the step: where
-//   it would grow more, its radius shrinks to d + that bound, and no contact starts with a
-//   loaded spring (which would add energy). The radius only ever shrinks; it is kept per id, as
+//   next by no more than its approach to the facet's nearest point (the normal component of the
+//   relative velocity, times the step; sliding along the facet leaves d as it is): where it
+//   would grow more, its radius shrinks to d + that bound, and no contact starts with a loaded
+//   spring (which would add energy). The radius only ever shrinks; it is kept per id, as
 //   is the penetration at the end of the step (both in the checkpoint).
 // - A facet that erosion removes takes its springs with it: the particle pressed into it meets
 //   the facet behind it next step, farther off or not at all, and the energy its spring held

@@ -172,7 +172,24 @@ void Solver<Dim>::initialise() {
   findContacts(0.0);
   findWalls(0.0, 0.0);
   gatherForces();
+  dropErodedForces();  // no step closes at t = 0
   checkState(0.0);
+}
+
+template <int Dim>
+void Solver<Dim>::dropErodedForces() {
+  // The elements eroded this step leave the accelerations of the next step's opening half kick,
+  // in element order (the same on any thread count).
+  for (const std::int32_t e : justEroded_) {
+    for (int k = 0; k < nodesOf(e); ++k) {
+      const int a = hex_[e][k];
+      if (m_[a] > 0) a_[a] -= force_[e][k] / m_[a];
+      for (int d = 0; d < Dim; ++d)
+        if (constraint_[a] >> d & 1) a_[a][d] = 0;
+    }
+    force_[e] = zeros<Dim, kNodes>();
+  }
+  justEroded_.clear();
 }
 
 template <int Dim>
@@ -212,6 +229,7 @@ template <int Dim>
 void Solver<Dim>::kick(double time, double dt) {
   const auto t0 = Clock::now();
   halfKick(dt, false);
+  dropErodedForces();
   checkState(time);
   times_.integration += since(t0);
 }
@@ -226,7 +244,7 @@ void Solver<Dim>::elementForces(double time, double dt) {
   int newlyEroded = 0;
 #pragma omp parallel for schedule(static) reduction(| : newlyEroded)
   for (std::int64_t e = 0; e < ne; ++e) {
-    if (eroded_[e]) continue;  // its forces stay zero, its step infinite
+    if (eroded_[e]) continue;  // its forces stay zero (kick()), its step infinite
     const auto& n = hex_[e];
     const int N = nodesOf(e);
     const bool simplex = N != kNodes;
@@ -316,7 +334,11 @@ void Solver<Dim>::elementForces(double time, double dt) {
     dtElement_[e] = le / (Qv + std::sqrt(Qv * Qv + c * c));
 
     // Erosion: the element goes, its mass and momentum stay on the nodes, its internal energy
-    // is booked as eroded.
+    // is booked as eroded. Its last forces (stress and bulk viscosity at the step's end, no
+    // hourglass force) act in the step's closing half kick only, and leave the nodes'
+    // accelerations before the next step (kick()): the trapezoid above booked half a step of
+    // the end stress's power, which that half kick delivers. The bulk viscosity's power, booked
+    // above for a whole step, is booked for that half step only.
     const ErosionCriteria& crit = mat.erosion;
     bool erode =
         s.eps_p >= crit.plasticStrain || s.damage >= crit.damage || dtElement_[e] < crit.timeStep;
@@ -341,10 +363,9 @@ void Solver<Dim>::elementForces(double time, double dt) {
     if (erode && !bad_[e]) {
       eroded_[e] = 1;
       newlyEroded = 1;
+      s.e += 0.5 * dt * q * trD / rhoMid;
       erodedEnergy_[e] = mass_[e] * s.e;
-      force_[e] = zeros<Dim, kNodes>();
       dtElement_[e] = std::numeric_limits<double>::infinity();
-      continue;
     }
     auto& f = force_[e];
     if constexpr (Dim == 3) {
@@ -355,6 +376,8 @@ void Solver<Dim>::elementForces(double time, double dt) {
       if (axi)
         for (int k = 0; k < N; ++k) f[k][0] -= A / N * sigma(2, 2);
     }
+
+    if (eroded_[e]) continue;
 
     // Hourglass control (a simplex has no hourglass modes).
     if (kappa > 0 && !simplex) {
@@ -410,8 +433,16 @@ void Solver<Dim>::elementForces(double time, double dt) {
       }
     }
   }
-  if (newlyEroded) surfaceDirty_ = true;
-  if (newlyEroded && converts_)
+  if (!newlyEroded) return;
+  surfaceDirty_ = true;
+  // The eroded elements whose forces kick() has not yet cleared: those eroded this step.
+  justEroded_.clear();
+  for (std::int64_t e = 0; e < ne; ++e) {
+    bool loaded = false;
+    for (int k = 0; k < nodesOf(e); ++k) loaded = loaded || (force_[e][k].array() != 0).any();
+    if (eroded_[e] && loaded) justEroded_.push_back(static_cast<std::int32_t>(e));
+  }
+  if (converts_)
     for (std::int64_t e = 0; e < ne; ++e)
       if (eroded_[e] == 1 && materials_[material_[e]].erosion.toParticles) {
         eroded_[e] = 2;

@@ -164,6 +164,7 @@ class Solver final : public BodySolver<Dim> {
  private:
   // v += dt/2 a with the held components zeroed; then x += dt v when `move` (the drift).
   void halfKick(double dt, bool move);
+  void dropErodedForces();  // the forces of justEroded_ leave a_ and force_
   void refreshSurface();
   void findContacts(double dt);
   void findWalls(double time, double dt);
@@ -202,8 +203,9 @@ class Solver final : public BodySolver<Dim> {
   std::vector<std::uint8_t> bad_;                  // 1 inverted, 2 non-finite stress or energy
   // 1: deleted by its material's criteria; 2: deleted and become a particle (to_particles).
   std::vector<std::uint8_t> eroded_;
-  bool converts_ = false;              // a material's eroded elements become particles
-  std::vector<std::int32_t> pending_;  // elements become particles this step, not yet released
+  bool converts_ = false;                 // a material's eroded elements become particles
+  std::vector<std::int32_t> pending_;     // elements become particles this step, not yet released
+  std::vector<std::int32_t> justEroded_;  // eroded this step: their forces act in its last kick
   // Its internal energy when it went, J; for one that became a particle, the kinetic energy of
   // its motion about its mean velocity (the particle took the internal energy).
   std::vector<double> erodedEnergy_;

@@ -368,7 +368,8 @@ TEST(Fem, ErosionKeepsMassAndClosesTheEnergyBalance) {
 }
 
 // One element stretched along x at a constant rate erodes in the step in which its principal
-// engineering strain passes the criterion, and after that carries no force.
+// engineering strain passes the criterion, and after that carries no force (its last forces act
+// in that step's closing half kick only).
 TEST(Fem, PrincipalStrainErosionDeletesTheElementWhenItPassesTheCriterion) {
   Material m = elastic(2700, 70e9, 0.33);
   m.erosion.principalStrain = 0.2;
@@ -393,9 +394,7 @@ TEST(Fem, PrincipalStrainErosionDeletesTheElementWhenItPassesTheCriterion) {
   double t = 0, erodedAt = -1;
   for (int k = 0; k < 4000 && erodedAt < 0; ++k) {
     drive();
-    s.drift(dt);
-    s.evaluate(t + dt, dt);
-    t += dt;
+    step(s, t, dt);
     for (const auto& [name, value] : s.history())
       if (name == "eroded_elements" && value > 0) erodedAt = t;
   }
@@ -407,6 +406,44 @@ TEST(Fem, PrincipalStrainErosionDeletesTheElementWhenItPassesTheCriterion) {
   double mass = 0;
   for (std::size_t n = 0; n < s.nodeCount(); ++n) mass += s.points().m(n);
   EXPECT_NEAR(mass, 2700 * 1e-9, 1e-9 * 2700 * 1e-9);
+}
+
+// A free elastic cube pulled apart (its faces x = 0 and x = l at -v and +v) erodes when its
+// stretch passes 1 + 2e-3, and its nodes fly on. The internal energy that erosion books holds the
+// trapezoid's half step of the last stress's power, which the step's closing half kick delivers
+// with the element's last forces: the energy error is then of second order in the step (the
+// velocity-Verlet error, about m (a dt / 2)^2 / 2 at the step the forces go). Without those
+// forces it is dt / 2 sigma : D V, first order.
+TEST(Fem, ErodingElementClosesItsEnergyToSecondOrderInTheStep) {
+  auto run = [](double dt) {
+    Material m = elastic(2700, 70e9, 0.33);
+    m.erosion.principalStrain = 2e-3;
+    Options o;
+    o.hourglassCoefficient = 0;
+    o.linearViscosity = o.quadraticViscosity = 0;
+    Solver<3> s(o, {m}, {"cube"});
+    s.addBody(boxMesh(Vec3(0, 0, 0), Vec3(1e-3, 1e-3, 1e-3), 1e-3), 0, 0, Vec3::Zero(), 0, 1e-3);
+    s.finalise(0);
+    for (std::size_t n = 0; n < s.nodeCount(); ++n)
+      s.velocities()[n] = Vec3(s.positions()[n].x() > 0.5e-3 ? 20.0 : -20.0, 0, 0);
+    s.initialise();
+    const double e0 = s.energy().total();
+    double t = 0, eroded = 0;
+    for (int k = 0; k < 100000 && t < 1e-7; ++k) {
+      step(s, t, dt);
+      for (const auto& [name, value] : s.history())
+        if (name == "eroded_elements") eroded = value;
+    }
+    EXPECT_EQ(eroded, 1.0);
+    const EnergyTerms e = s.energy();
+    EXPECT_GT(e.eroded, 0.1 * e0);  // the stretch took a good part of the kinetic energy
+    return std::abs(e.total() - e0) / e0;
+  };
+  // Both steps are far below the stable step (about 2e-7 s) and the erosion takes tens of them.
+  const double coarse = run(1e-9), fine = run(2.5e-10);
+  std::printf("eroding cube: energy error %.2e at dt = 1 ns, %.2e at 0.25 ns (ratio %.1f)\n",
+              coarse, fine, coarse / fine);
+  EXPECT_GT(coarse / fine, 8.0);  // second order gives 16, first order 4
 }
 
 // Two elastic aluminium blocks meet head on at 2 x 20 m/s through the penalty contact and

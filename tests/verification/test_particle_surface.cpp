@@ -339,6 +339,43 @@ TEST(ParticleSurface, ErodedElementsBecomeParticlesKeepingMassMomentumAndEnergy)
   EXPECT_LT(std::abs(e.total() - e0.total()), 0.01 * e0.total());
 }
 
+// A particle born from an eroded element 0.3 spacings above an FEM plate's face (nearer than
+// its radius of half a spacing), sliding along the face at 200 m/s and approaching it at 5 m/s:
+// its spring starts unloaded and grows by the approach only, 5 m/s dt in the first step, so it
+// holds k (5 dt)^2 / 2 (k = E per metre in plane strain), not the k (|v| dt)^2 / 2, 1600 times
+// more, that the sliding speed would allow.
+TEST(ParticleSurface, ABornParticleSlidingOverAFacetLoadsItsSpringByItsApproachOnly) {
+  const Config cfg = test::deckFromText(
+      "problem: born-particle\ndimension: 2\nend_time: 1 us\n"
+      "bodies:\n"
+      "  plate:\n    solver: fem\n"
+      "    material: {preset: aluminium-6061-mie-gruneisen, erosion: {plastic_strain: 5, "
+      "to_particles: true}}\n"
+      "    resolution: 0.25 mm\n    box: {min: [-3 mm, 0], max: [3 mm, 4 mm]}\n");
+  auto sim = buildSimulation<2>(cfg);
+  ASSERT_EQ(sim.contacts().size(), 1u);
+  sim.initialise();
+  BodySolver<2>* sph = nullptr;
+  for (const auto& s : sim.solvers())
+    if (s->adopts()) sph = s.get();
+  ASSERT_NE(sph, nullptr);
+  const Material& mat = cfg.materials[cfg.bodies[0].material];
+  const double s = 0.25e-3;
+  ReleasedPoint<2> q;
+  q.x = Vec2(0.1e-3, 4e-3 + 0.3 * s), q.v = Vec2(200, -5);
+  q.m = mat.rho0 * s * s, q.rho = mat.rho0, q.spacing = s;
+  q.material = cfg.bodies[0].material, q.body = 0;
+  q.id = kReleasedIdBase + 7;
+  sph->adopt({q}, sim.time());
+  const double dt = sim.dt();
+  sim.step();
+  const double spring = sim.contacts()[0]->energy().contact;
+  const double expected = 0.5 * mat.youngsModulus() * (5 * dt) * (5 * dt);
+  std::printf("born particle: spring energy %.6e J/m after one step, k (5 dt)^2 / 2 = %.6e\n",
+              spring, expected);
+  EXPECT_NEAR(spring, expected, 1e-6 * expected);
+}
+
 // An SPH steel rod at 800 m/s into a free aluminium FEM plate (plane strain) whose elements
 // erode at a plastic strain of 0.5 and go: the particles press on facets that erosion then
 // removes, and each spring held against such a facet leaves the balance with it unless it is
