@@ -65,6 +65,7 @@ class Solver final : public BodySolver<2> {
   void finalise(std::int64_t firstId);
 
   std::string name() const override { return "fdem"; }
+  WorkItems workItems() const override { return {"triangles", tri_.size()}; }
   void initialise() override;
   double stableStep() const override;
   void drift(double dt) override;

@@ -129,6 +129,7 @@ class Solver final : public BodySolver<Dim> {
   void finalise(std::int64_t firstId);
 
   std::string name() const override { return "fem"; }
+  WorkItems workItems() const override { return {"elements", hex_.size()}; }
   void initialise() override;
   double stableStep() const override;
   void drift(double dt) override;

@@ -5,8 +5,10 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <string>
 
 #include "core/paths.hpp"
 #include "core/range.hpp"
@@ -226,13 +228,17 @@ int runDim(const Config& cfg, const RunOptions& opt) {
       std::cerr << "warning: plotting failed (/usr/bin/python3 " << script << " " << out.string()
                 << ")\n";
   }
-  const auto points = sim.pointCount();
-  const double rate = outcome.wallSeconds > 0 ? static_cast<double>(points) *
-                                                    outcome.stepsThisSession / outcome.wallSeconds
-                                              : 0.0;
-  std::cerr << outcome.status << ": " << sim.steps() << " steps, " << points << " particles, "
-            << formatDuration(outcome.wallSeconds) << ", " << rate
-            << " particle-steps/s; output in " << out.string() << '\n';
+  // completed: 1371 steps, 2.7 min, fem 180330 elements (4.3e+05 element-steps/s), sph 357
+  // particles (2.1e+05 particle-steps/s); output in runs/x
+  std::cerr << outcome.status << ": " << sim.steps() << " steps, "
+            << formatDuration(outcome.wallSeconds);
+  for (const Throughput& t : throughput(sim, outcome)) {
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%.3g", t.perSecond);
+    std::cerr << ", " << t.solver << " " << t.count << " " << t.items << " (" << rate << " "
+              << t.item << "-steps/s)";
+  }
+  std::cerr << "; output in " << out.string() << '\n';
   return outcome.code;
 }
 

@@ -86,6 +86,21 @@ nlohmann::ordered_json spallReport(const Config& cfg, const Simulation<Dim>& sim
 }
 
 template <int Dim>
+std::vector<Throughput> throughput(const Simulation<Dim>& sim, const RunOutcome& outcome) {
+  std::vector<Throughput> out;
+  for (const auto& s : sim.solvers()) {
+    const WorkItems w = s->workItems();
+    const double rate = outcome.wallSeconds > 0 ? static_cast<double>(w.count) *
+                                                      outcome.stepsThisSession / outcome.wallSeconds
+                                                : 0.0;
+    std::string item = w.name;  // particles: particle_steps_per_s
+    if (!item.empty() && item.back() == 's') item.pop_back();
+    out.push_back({s->name(), w.name, item, w.count, rate});
+  }
+  return out;
+}
+
+template <int Dim>
 nlohmann::ordered_json makeSummary(const Config& cfg, const Simulation<Dim>& sim,
                                    const RunState<Dim>& rs, const RunOutcome& outcome) {
   const auto t = sim.energy();
@@ -112,7 +127,7 @@ nlohmann::ordered_json makeSummary(const Config& cfg, const Simulation<Dim>& sim
   j["time_s"] = sim.time();
   j["steps"] = sim.steps();
   j["steps_this_session"] = outcome.stepsThisSession;
-  j["particles"] = points;
+  j["points"] = points;  // particles and nodes
   for (const auto& s : sim.solvers()) {
     j["solvers"][s->name()] = {{"points", s->points().count}};
     for (const auto& [name, value] : s->history()) j["solvers"][s->name()][name] = value;
@@ -120,10 +135,11 @@ nlohmann::ordered_json makeSummary(const Config& cfg, const Simulation<Dim>& sim
   for (const auto& c : sim.contacts())
     for (const auto& [name, value] : c->history()) j["contact"][c->name()][name] = value;
   j["wall_time_s"] = wall;
-  j["particle_steps_per_s"] =
-      wall > 0 ? static_cast<double>(points) * outcome.stepsThisSession / wall : 0.0;
-  j["particle_steps_per_s_per_thread"] =
-      j["particle_steps_per_s"].get<double>() / omp_get_max_threads();
+  for (const Throughput& t : throughput(sim, outcome)) {
+    j["throughput"][t.solver][t.item + "_steps_per_s"] = t.perSecond;
+    j["throughput"][t.solver][t.item + "_steps_per_s_per_thread"] =
+        t.perSecond / omp_get_max_threads();
+  }
   for (const auto& [name, seconds] : sim.phaseSeconds()) j["phase_seconds"][name] = seconds;
   j["energy_initial"] = rs.initialEnergy;
   j["energy_final"] = energyNow;
@@ -145,10 +161,11 @@ nlohmann::ordered_json makeSummary(const Config& cfg, const Simulation<Dim>& sim
   return j;
 }
 
-#define SHATTER_SUMMARY(D)                                                               \
-  template nlohmann::ordered_json makeSummary<D>(const Config&, const Simulation<D>&,    \
-                                                 const RunState<D>&, const RunOutcome&); \
-  template nlohmann::ordered_json spallReport<D>(const Config&, const Simulation<D>&,    \
+#define SHATTER_SUMMARY(D)                                                                 \
+  template std::vector<Throughput> throughput<D>(const Simulation<D>&, const RunOutcome&); \
+  template nlohmann::ordered_json makeSummary<D>(const Config&, const Simulation<D>&,      \
+                                                 const RunState<D>&, const RunOutcome&);   \
+  template nlohmann::ordered_json spallReport<D>(const Config&, const Simulation<D>&,      \
                                                  const RunState<D>&);
 SHATTER_SUMMARY(1)
 SHATTER_SUMMARY(2)

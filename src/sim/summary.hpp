@@ -21,6 +21,16 @@ struct RunOutcome {
   std::vector<std::string> warnings;  // found during the run (the deck's are in Config)
 };
 
+// A solver's throughput over this session: its work items (WorkItems) times the steps, over the
+// wall time (0 without wall time).
+struct Throughput {
+  std::string solver, items, item;  // `particles`, `particle`
+  std::size_t count = 0;
+  double perSecond = 0;
+};
+template <int Dim>
+std::vector<Throughput> throughput(const Simulation<Dim>& sim, const RunOutcome& outcome);
+
 template <int Dim>
 nlohmann::ordered_json makeSummary(const Config& cfg, const Simulation<Dim>& sim,
                                    const RunState<Dim>& rs, const RunOutcome& outcome);

@@ -100,6 +100,13 @@ struct EnergyTerms {
 // Seconds spent in named phases, summed over the run (summary.json's phase_seconds).
 using PhaseSeconds = std::vector<std::pair<std::string, double>>;
 
+// What a step of a solver updates, for the run's throughput (items x steps / wall time, in
+// summary.json and the run's last line): `particles`, `elements` or `triangles`, and how many.
+struct WorkItems {
+  std::string name;
+  std::size_t count = 0;
+};
+
 template <int Dim>
 class BodySolver {
  public:
@@ -121,6 +128,7 @@ class BodySolver {
   virtual std::vector<FieldView> fields() const = 0;
   virtual CellView cells() const { return {}; }
   virtual PointView<Dim> points() const = 0;
+  virtual WorkItems workItems() const { return {"particles", points().count}; }
   // Accelerations that a contact stage may add to, between evaluate() and kick().
   virtual MotionView<Dim> motion() = 0;
   // The surface a contact stage pushes other solvers' points out of (empty for a particle

@@ -43,6 +43,20 @@ converted=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "fem_eroded_t
                      END { print $c }' "$tmp/two/history.csv")
 [ "${converted:-0}" -gt 100 ] || { echo "FAIL: only ${converted:-0} elements became particles"; exit 1; }
 echo "ok: 1 and 2 threads are bitwise equal ($converted elements became particles)"
+# Throughput by the solvers' own items: FEM elements, SPH particles (the run's last line and
+# summary.json), never the FEM nodes counted as particles.
+grep -E "^completed: .*fem [0-9]+ elements \([0-9.e+]+ element-steps/s\), sph [0-9]+ particles \([0-9.e+]+ particle-steps/s\)" "$tmp/two.log" ||
+  { echo "FAIL: the last line does not give element-steps/s and particle-steps/s"; cat "$tmp/two.log"; exit 1; }
+python3 - "$tmp/two/summary.json" <<'PY' || exit 1
+import json, sys
+j = json.load(open(sys.argv[1]))
+fem, sph = j["throughput"]["fem"], j["throughput"]["sph"]
+assert fem["element_steps_per_s"] > 0 and sph["particle_steps_per_s"] > 0, j["throughput"]
+assert abs(fem["element_steps_per_s_per_thread"] * j["threads"] - fem["element_steps_per_s"]) < 1e-6 * fem["element_steps_per_s"]
+assert j["points"] == j["solvers"]["fem"]["points"] + j["solvers"]["sph"]["points"]
+assert "particles" not in j and "particle_steps_per_s" not in j
+PY
+echo "ok: throughput in element-steps/s (FEM) and particle-steps/s (SPH)"
 kill_and_resume "$shatter" "$deck" "$tmp/killed" 1 0.5
 expect_same "$tmp/two" "$tmp/killed" "after the resume" $files
 echo "ok: the resumed run is bitwise equal to the uninterrupted one"

@@ -41,7 +41,7 @@ for f in $(cat "$tmp/whole.files") fields.pvd energy.csv final_state.h5; do
 done
 python3 - "$tmp/whole/summary.json" "$tmp/stopped/summary.json" <<'PY' || exit 1
 import json, sys
-session = {"wall_time_s", "particle_steps_per_s", "particle_steps_per_s_per_thread",
+session = {"wall_time_s", "throughput",
            "phase_seconds", "peak_memory_bytes", "steps_this_session"}
 a, b = ({k: v for k, v in json.load(open(p)).items() if k not in session} for p in sys.argv[1:])
 if a != b:
