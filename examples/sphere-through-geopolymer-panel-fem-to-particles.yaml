@@ -4,10 +4,10 @@
 # against the sphere and the panel through the particle-surface contact. An element converts at a
 # plastic strain of 1.5 or once fully damaged (damage 0.99): most of the panel's failed elements
 # failed in tension at small plastic strain, and it is they that hold the sphere back while they
-# stay joined to the panel. The sphere leaves at 115.3 m/s at 300 us (88 m/s measured; 112.1 m/s
-# with the sphere mesh of the earlier Gmsh settings), 6612 steps, measured before the erosion
-# energy fixes (README, "The energy gained while elements convert"), which move the sphere's
-# velocity at 60 us by -0.3 %. The README's V2 section compares it with deletion and with no
+# stay joined to the panel. The sphere leaves at 115.6 m/s at 300 us (88 m/s measured; 115.3 m/s
+# before the erosion energy fixes, README "The energy gained while elements convert", and 112.1
+# m/s with the sphere mesh of the earlier Gmsh settings), 6641 steps, 2210 elements converted,
+# energy closed to 1.45e-3. The README's V2 section compares it with deletion and with no
 # erosion.
 #   build/shatter run examples/sphere-through-geopolymer-panel-fem-to-particles.yaml
 problem: sphere-through-geopolymer-panel-fem-to-particles
