@@ -70,7 +70,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/shatter_tests_environment.cmake
      "    set_tests_properties(\${t} PROPERTIES COST 300)\n"
      "  elseif(t MATCHES \"^TotalLagrangian[.]AxisymmetricTaylorBar|^FlyerPlate|^RubberRings\")\n"
      "    set_tests_properties(\${t} PROPERTIES COST 120)\n"
-     "  elseif(t MATCHES \"TaylorBar|Verney|IntactJoints|NodesOnTheAxis|ThinRod|NearTheAxis\")\n"
+     "  elseif(t MATCHES \"TaylorBar|Verney|IntactJoints|NodesOnTheAxis|ThinRod|NearTheAxis|Hertz\")\n"
      "    set_tests_properties(\${t} PROPERTIES COST 40)\n"
      "  endif()\n"
      "endforeach()\n")

@@ -108,9 +108,11 @@ TEST(Axisymmetric, LongitudinalWaveNearTheAxisWithinOnePercent) {
 // A thin steel rod (radius 2 mm) struck end-on by a short rod of the same radius: after many
 // radii the pulse should travel at the bar speed c0 = sqrt(E / rho) (Kolsky 1963, eq. 3.3), not
 // at the plane-strain bar speed c0 / sqrt(1 - nu^2) (4.8 % faster for nu = 0.3). Disabled: at 8
-// particles per radius the present formulation gives 5461 m/s, 8 % above c0 (the lateral
-// release is too stiff); kept to measure that gap. The total-Lagrangian formulation carries the
-// bar speed to 0.02 % (TotalLagrangian.AxisymmetricThinRodCarriesTheBarSpeed).
+// particles per radius the present formulation gives 4862 m/s, 3.7 % below c0, and 1.6 % below
+// it at 16 (0.125 mm, 4 min on 2 cores): it converges, at first order, as the same strip in plane
+// strain does onto its own bar speed (-1.85 % and -0.51 %). The test is kept to measure that gap.
+// The total-Lagrangian formulation carries the bar speed to 0.02 % at 8 particles per radius
+// (TotalLagrangian.AxisymmetricThinRodCarriesTheBarSpeed).
 TEST(Axisymmetric, DISABLED_BarWaveSpeedInAThinRodWithinOnePercent) {
   const double dx = 0.25e-3, v0 = 10.0;
   const std::string deck =

@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: Apache-2.0
+// Hertz impact with finite elements (src/fem, Solver<2>, axisymmetric): an elastic steel sphere
+// dropped on an elastic steel block, against the quasi-static Hertz theory of impact (Johnson
+// 1985, "Contact Mechanics", sect. 11.4: eqs. 11.21-11.24). Both bodies are Gmsh triangles,
+// graded from a fine size within the contact to a coarse one away from it, so the contact
+// radius spans a dozen elements while the whole run stays small.
+#include <gmsh.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <vector>
+
+#include "fdem/mesh.hpp"
+#include "fem/hex_mesh.hpp"
+#include "fem/solver.hpp"
+#include "io/gmsh_session.hpp"
+#include "support/fem_helpers.hpp"
+
+namespace shatter::fem {
+namespace {
+
+using test::elastic;
+using test::step;
+
+// Triangles of the current Gmsh model's surface mesh, counter-clockwise.
+QuadMesh collect(const char* what) {
+  std::vector<std::size_t> tags, elements, nodeTags;
+  std::vector<double> coord, param;
+  gmsh::model::mesh::getNodes(tags, coord, param, -1, -1, false, false);
+  fdem::TriMesh tri;
+  std::map<std::size_t, int> index;
+  for (std::size_t k = 0; k < tags.size(); ++k) {
+    index[tags[k]] = static_cast<int>(tri.nodes.size());
+    tri.nodes.emplace_back(coord[3 * k], coord[3 * k + 1]);
+  }
+  gmsh::model::mesh::getElementsByType(2, elements, nodeTags);
+  for (std::size_t e = 0; e + 2 < nodeTags.size(); e += 3)
+    tri.triangles.push_back(
+        {index.at(nodeTags[e]), index.at(nodeTags[e + 1]), index.at(nodeTags[e + 2])});
+  fdem::checkMesh(tri, false, what, {});
+  // Only the nodes the triangles use (Gmsh also returns the geometry's points).
+  std::vector<int> used(tri.nodes.size(), -1);
+  QuadMesh mesh;
+  for (auto t : tri.triangles) {
+    for (int& n : t) {
+      if (used[n] < 0)
+        used[n] = static_cast<int>(mesh.nodes.size()), mesh.nodes.push_back(tri.nodes[n]);
+      n = used[n];
+    }
+    mesh.simplices.push_back(t);
+  }
+  return mesh;
+}
+
+// Element size `fine` within `inner` of the point `focus` (a geometry point's tag), growing
+// linearly to `coarse` at `outer`.
+void grade(int focus, double fine, double coarse, double inner, double outer) {
+  namespace field = gmsh::model::mesh::field;
+  const int distance = field::add("Distance");
+  field::setNumbers(distance, "PointsList", {static_cast<double>(focus)});
+  const int threshold = field::add("Threshold");
+  field::setNumber(threshold, "InField", distance);
+  field::setNumber(threshold, "SizeMin", fine);
+  field::setNumber(threshold, "SizeMax", coarse);
+  field::setNumber(threshold, "DistMin", inner);
+  field::setNumber(threshold, "DistMax", outer);
+  field::setAsBackgroundMesh(threshold);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+  gmsh::model::mesh::generate(2);
+}
+
+// The meridian half-disc of a sphere of radius R centred at (0, zc), graded from its south pole.
+QuadMesh sphereMesh(double R, double zc, double fine, double coarse, double inner, double outer) {
+  GmshLock session;
+  gmsh::model::add("sphere");
+  namespace geo = gmsh::model::geo;
+  const int c = geo::addPoint(0, zc, 0), s = geo::addPoint(0, zc - R, 0);
+  const int e = geo::addPoint(R, zc, 0), n = geo::addPoint(0, zc + R, 0);
+  const int loop = geo::addCurveLoop(
+      {geo::addCircleArc(s, c, e), geo::addCircleArc(e, c, n), geo::addLine(n, s)});
+  geo::addPlaneSurface({loop});
+  geo::synchronize();
+  grade(s, fine, coarse, inner, outer);
+  return collect("sphere");
+}
+
+// The meridian rectangle [0, W] x [-H, 0] of a cylindrical block, graded from (0, 0).
+QuadMesh blockMesh(double W, double H, double fine, double coarse, double inner, double outer) {
+  GmshLock session;
+  gmsh::model::add("block");
+  namespace geo = gmsh::model::geo;
+  const int o = geo::addPoint(0, 0, 0), a = geo::addPoint(0, -H, 0);
+  const int b = geo::addPoint(W, -H, 0), t = geo::addPoint(W, 0, 0);
+  const int loop = geo::addCurveLoop(
+      {geo::addLine(o, a), geo::addLine(a, b), geo::addLine(b, t), geo::addLine(t, o)});
+  geo::addPlaneSurface({loop});
+  geo::synchronize();
+  grade(o, fine, coarse, inner, outer);
+  return collect("block");
+}
+
+struct HertzRun {
+  double peakForce = 0, contactTime = 0, rebound = 0, elements = 0, steps = 0;
+};
+
+// A steel sphere (R = 5 mm) at v0 onto a steel block 30 mm across and 30 mm deep (free), in the
+// axisymmetric solver. The contact force is the rate of change of the sphere's axial momentum
+// (the contact is the only axial force on it), averaged over windows of 0.2 us: a twentieth of a
+// per cent of the force's curvature over the 20 us contact, and several periods of the node
+// springs.
+HertzRun hertzImpact(double v0, double fine, double penalty) {
+  const double R = 5e-3, gap = 10e-6, W = 30e-3, H = 30e-3;
+  const double coarse = 0.5e-3, inner = 1.2e-3, outer = 4e-3;
+  const QuadMesh sphere = sphereMesh(R, R + gap, fine, coarse, inner, outer);
+  const QuadMesh block = blockMesh(W, H, fine, coarse * 2, inner, outer * 2);
+  Options o;
+  o.axisymmetric = true;
+  o.contactPenalty = penalty;
+  Solver<2> s(o, {elastic(7850, 200e9, 0.3)}, {"sphere", "block"});
+  s.addBody(sphere, 0, 0, Vec2(0, -v0), 0, fine);
+  s.addBody(block, 1, 0, Vec2::Zero(), 0, fine);
+  s.addPlane(0, 0.0, false);  // the axis
+  s.finalise(0);
+  s.initialise();
+  const std::size_t ns = sphere.nodes.size();
+  auto momentum = [&] {
+    double p = 0;
+    for (std::size_t n = 0; n < ns; ++n) p += s.points().m(n) * s.velocities()[n].y();
+    return 2 * M_PI * p;  // full body
+  };
+  HertzRun out;
+  out.elements = static_cast<double>(s.elementCount());
+  const double window = 0.2e-6;
+  double t = 0, tw = 0, pw = momentum(), first = -1, last = -1;
+  while (t < 40e-6 && !(last > 0 && t - last > 1e-6)) {
+    step(s, t, s.stableStep());
+    out.steps += 1;
+    if (t - tw < window) continue;
+    const double p = momentum(), force = (p - pw) / (t - tw);
+    if (force > 1e-3 * out.peakForce && force > 0) {
+      if (first < 0) first = tw;
+      last = t;
+    }
+    out.peakForce = std::max(out.peakForce, force);
+    tw = t, pw = p;
+  }
+  out.contactTime = last - first;
+  double m = 0;
+  for (std::size_t n = 0; n < ns; ++n) m += s.points().m(n);
+  out.rebound = momentum() / (2 * M_PI * m);
+  return out;
+}
+
+// Johnson (1985) eqs. 11.21-11.24 for two bodies of the same elastic steel: E* = E / (2 (1 -
+// nu^2)); the reduced mass m* = m1 m2 / (m1 + m2) (the block is free); the greatest approach
+// delta* = (15 m* v^2 / (16 E* R^1/2))^(2/5), the peak force P* = (4/3) E* R^1/2 delta*^(3/2),
+// the contact time 2.94 delta* / v, the contact radius a* = (R delta*)^1/2. The theory is
+// quasi-static and for a* << R: here the contact lasts about 22 us against 1.7 us for a
+// longitudinal wave across the sphere; the energy radiated into the block as elastic waves is
+// about 1.04 (v / c_0)^(3/5) = 2.5 % of the impact's at v / c_0 = 2e-3 (Hunter 1957, J. Mech.
+// Phys. Solids 5, 162, as quoted by Johnson), which lowers P* by about 1.5 %; a* / R = 0.12. The 5
+// % tolerance is the FEM issue's, and the same for the contact time. The fine size is a sixth of
+// a*: at an eighth and a twelfth (0.075 and 0.05 mm) the peak force moves by less than 0.1 %. The
+// penalty's own compliance (a node sinks by about p0 h / (penalty E), 6 % of delta* at penalty 1
+// under the peak pressure p0 = 3 P* / (2 pi a*^2)) shows as the difference between the two
+// penalties.
+TEST(FemHertz, SphereOnABlockPeakForceWithinFivePercentOfHertz) {
+  const double R = 5e-3, E = 200e9, nu = 0.3, rho = 7850, v0 = 10;
+  const double Estar = E / (2 * (1 - nu * nu));
+  const double m1 = rho * 4.0 / 3.0 * M_PI * R * R * R, m2 = rho * M_PI * 30e-3 * 30e-3 * 30e-3;
+  const double mStar = m1 * m2 / (m1 + m2);
+  const double delta = std::pow(15 * mStar * v0 * v0 / (16 * Estar * std::sqrt(R)), 0.4);
+  const double peak = 4.0 / 3.0 * Estar * std::sqrt(R) * std::pow(delta, 1.5);
+  const double duration = 2.94 * delta / v0, a = std::sqrt(R * delta);
+  const double fine = 0.1e-3;
+  const HertzRun r1 = hertzImpact(v0, fine, 1), r10 = hertzImpact(v0, fine, 10);
+  std::printf(
+      "Hertz impact, steel sphere R = 5 mm at %.0f m/s on a steel block: a* = %.3f mm (%.1f "
+      "elements), delta* = %.1f um\n  peak force: Hertz %.0f N; FEM %.0f N (%+.2f %%) with "
+      "penalty 1, %.0f N (%+.2f %%) with penalty 10\n  contact time: Hertz %.2f us; FEM %.2f / "
+      "%.2f us (%+.1f / %+.1f %%)\n  rebound %.3f / %.3f m/s (restitution %.3f / %.3f); %.0f "
+      "triangles, %.0f / %.0f steps\n",
+      v0, a * 1e3, a / fine, delta * 1e6, peak, r1.peakForce, 100 * (r1.peakForce / peak - 1),
+      r10.peakForce, 100 * (r10.peakForce / peak - 1), duration * 1e6, r1.contactTime * 1e6,
+      r10.contactTime * 1e6, 100 * (r1.contactTime / duration - 1),
+      100 * (r10.contactTime / duration - 1), r1.rebound, r10.rebound, r1.rebound / v0,
+      r10.rebound / v0, r1.elements, r1.steps, r10.steps);
+  EXPECT_NEAR(r1.peakForce / peak, 1.0, 0.05);
+  EXPECT_NEAR(r10.peakForce / peak, 1.0, 0.05);
+  EXPECT_NEAR(r1.contactTime / duration, 1.0, 0.05);
+  EXPECT_NEAR(r10.contactTime / duration, 1.0, 0.05);
+  EXPECT_GT(r1.rebound, 0.9 * v0);  // an elastic bounce: only the radiated energy is lost
+}
+
+}  // namespace
+}  // namespace shatter::fem
