@@ -108,11 +108,11 @@ struct HertzRun {
   double peakForce = 0, contactTime = 0, rebound = 0, elements = 0, steps = 0;
 };
 
-// A steel sphere (R = 5 mm) at v0 onto a steel block 30 mm across and 30 mm deep (free), in the
-// axisymmetric solver. The contact force is the rate of change of the sphere's axial momentum
-// (the contact is the only axial force on it), averaged over windows of 0.2 us: a twentieth of a
-// per cent of the force's curvature over the 20 us contact, and several periods of the node
-// springs.
+// A steel sphere (R = 5 mm) at v0 onto a free steel block (a cylinder of radius 30 mm, 30 mm
+// deep), in the axisymmetric solver. The contact force is the rate of change of the sphere's
+// axial momentum (the contact is the only axial force on it), averaged over windows of 0.2 us:
+// that lowers a peak of the Hertz pulse's shape (about a half sine of 22 us) by less than 1e-4
+// of it, and spans several periods of the node springs.
 HertzRun hertzImpact(double v0, double fine, double penalty) {
   const double R = 5e-3, gap = 10e-6, W = 30e-3, H = 30e-3;
   const double coarse = 0.5e-3, inner = 1.2e-3, outer = 4e-3;
@@ -163,12 +163,12 @@ HertzRun hertzImpact(double v0, double fine, double penalty) {
 // quasi-static and for a* << R: here the contact lasts about 22 us against 1.7 us for a
 // longitudinal wave across the sphere; the energy radiated into the block as elastic waves is
 // about 1.04 (v / c_0)^(3/5) = 2.5 % of the impact's at v / c_0 = 2e-3 (Hunter 1957, J. Mech.
-// Phys. Solids 5, 162, as quoted by Johnson), which lowers P* by about 1.5 %; a* / R = 0.12. The 5
-// % tolerance is the FEM issue's, and the same for the contact time. The fine size is a sixth of
-// a*: at an eighth and a twelfth (0.075 and 0.05 mm) the peak force moves by less than 0.1 %. The
-// penalty's own compliance (a node sinks by about p0 h / (penalty E), 6 % of delta* at penalty 1
-// under the peak pressure p0 = 3 P* / (2 pi a*^2)) shows as the difference between the two
-// penalties.
+// Phys. Solids 5, 162, as quoted by Johnson), about half of it by the peak, which lowers P* by
+// under 1 %; a* / R = 0.12. The 5 % tolerance is the FEM issue's, and the same for the contact
+// time. The fine size is a sixth of a*: at an eighth and a twelfth (0.075 and 0.05 mm) the peak
+// force moves by less than 0.1 %. The penalty's own compliance (a node sinks by about
+// p0 h / (penalty E), 6 % of delta* at penalty 1 under the peak pressure p0 = 3 P* / (2 pi a*^2))
+// shows as the difference between the two penalties: 0.8 %.
 TEST(FemHertz, SphereOnABlockPeakForceWithinFivePercentOfHertz) {
   const double R = 5e-3, E = 200e9, nu = 0.3, rho = 7850, v0 = 10;
   const double Estar = E / (2 * (1 - nu * nu));
@@ -194,7 +194,7 @@ TEST(FemHertz, SphereOnABlockPeakForceWithinFivePercentOfHertz) {
   EXPECT_NEAR(r10.peakForce / peak, 1.0, 0.05);
   EXPECT_NEAR(r1.contactTime / duration, 1.0, 0.05);
   EXPECT_NEAR(r10.contactTime / duration, 1.0, 0.05);
-  EXPECT_GT(r1.rebound, 0.9 * v0);  // an elastic bounce: only the radiated energy is lost
+  EXPECT_GT(r1.rebound, 0.9 * v0);  // an elastic bounce (restitution 0.978)
 }
 
 }  // namespace
