@@ -68,7 +68,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/shatter_tests_environment.cmake
      "foreach(t IN LISTS shatter_tests_TESTS)\n"
      "  if(t MATCHES \"^Fem[.]TaylorBarLength\")\n"
      "    set_tests_properties(\${t} PROPERTIES COST 300)\n"
-     "  elseif(t MATCHES \"^TotalLagrangian[.]AxisymmetricTaylorBar|^FlyerPlate|^RubberRings\")\n"
+     "  elseif(t MATCHES \"^TotalLagrangian[.]AxisymmetricTaylorBar|^FlyerPlate|^RubberRings|^FemHertz[.]Tetrahedral\")\n"
      "    set_tests_properties(\${t} PROPERTIES COST 120)\n"
      "  elseif(t MATCHES \"TaylorBar|Verney|IntactJoints|NodesOnTheAxis|ThinRod|NearTheAxis|Hertz\")\n"
      "    set_tests_properties(\${t} PROPERTIES COST 40)\n"

@@ -16,7 +16,7 @@ export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 OMP_WAIT_POL
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
 # One shard of the tests per core, each on one thread (tests that compare thread counts set them
 # themselves); a failing shard's log is printed whole. Left out: the runs of minutes (Release only).
-filter='-RubberRings.*:FlyerPlate.*:Fem.TaylorBar*:Fem2d.AxisymmetricTaylorBar*:Verney.*:ViscositySwitch.RodRebounds*:TotalLagrangian.AxisymmetricThinRod*:TotalLagrangian.AxisymmetricTaylorBar*'
+filter='-RubberRings.*:FlyerPlate.*:Fem.TaylorBar*:Fem2d.AxisymmetricTaylorBar*:Verney.*:ViscositySwitch.RodRebounds*:TotalLagrangian.AxisymmetricThinRod*:TotalLagrangian.AxisymmetricTaylorBar*:FemHertz.Tetrahedral*'
 shards=$(nproc)
 pids=()
 for ((i = 0; i < shards; ++i)); do

@@ -6,17 +6,21 @@
 // radius spans a dozen elements while the whole run stays small.
 #include <gmsh.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <vector>
 
 #include "fdem/mesh.hpp"
+#include "fem/build.hpp"
 #include "fem/hex_mesh.hpp"
 #include "fem/solver.hpp"
 #include "io/gmsh_session.hpp"
+#include "support/deck.hpp"
 #include "support/fem_helpers.hpp"
 
 namespace shatter::fem {
@@ -55,12 +59,10 @@ QuadMesh collect(const char* what) {
   return mesh;
 }
 
-// Element size `fine` within `inner` of the point `focus` (a geometry point's tag), growing
-// linearly to `coarse` at `outer`.
-void grade(int focus, double fine, double coarse, double inner, double outer) {
+// Element size `fine` where the Gmsh field `distance` is below `inner`, growing linearly to
+// `coarse` where it reaches `outer`; then meshes the model in `dim` dimensions.
+void gradeAndMesh(int distance, double fine, double coarse, double inner, double outer, int dim) {
   namespace field = gmsh::model::mesh::field;
-  const int distance = field::add("Distance");
-  field::setNumbers(distance, "PointsList", {static_cast<double>(focus)});
   const int threshold = field::add("Threshold");
   field::setNumber(threshold, "InField", distance);
   field::setNumber(threshold, "SizeMin", fine);
@@ -71,7 +73,14 @@ void grade(int focus, double fine, double coarse, double inner, double outer) {
   gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
   gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
   gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-  gmsh::model::mesh::generate(2);
+  gmsh::model::mesh::generate(dim);
+}
+
+// The same from the geometry point `focus` (a tag), in 2D.
+void grade(int focus, double fine, double coarse, double inner, double outer) {
+  const int distance = gmsh::model::mesh::field::add("Distance");
+  gmsh::model::mesh::field::setNumbers(distance, "PointsList", {static_cast<double>(focus)});
+  gradeAndMesh(distance, fine, coarse, inner, outer, 2);
 }
 
 // The meridian half-disc of a sphere of radius R centred at (0, zc), graded from its south pole.
@@ -195,6 +204,110 @@ TEST(FemHertz, SphereOnABlockPeakForceWithinFivePercentOfHertz) {
   EXPECT_NEAR(r1.contactTime / duration, 1.0, 0.05);
   EXPECT_NEAR(r10.contactTime / duration, 1.0, 0.05);
   EXPECT_GT(r1.rebound, 0.9 * v0);  // an elastic bounce (restitution 0.978)
+}
+
+// A Gmsh mesh of tetrahedra written to `path` (mm): the quarter (x, y >= 0) of a sphere of
+// radius R centred at (0, 0, zc), or of the block [0, W]^2 x [-H, 0] when R = 0, graded from the
+// point (0, 0, zFocus) as grade() does.
+void writeQuarterMesh(const std::string& path, double R, double zc, double W, double H,
+                      double zFocus, double fine, double coarse, double inner, double outer) {
+  GmshLock session;
+  gmsh::model::add("quarter");
+  namespace occ = gmsh::model::occ;
+  int tag;
+  if (R > 0) {
+    tag = occ::addSphere(0, 0, zc, R);
+    std::vector<std::pair<int, int>> out;
+    std::vector<std::vector<std::pair<int, int>>> map;
+    occ::intersect({{3, tag}}, {{3, occ::addBox(0, 0, zc - 2 * R, 2 * R, 2 * R, 4 * R)}}, out, map);
+    tag = out.front().second;
+  } else {
+    tag = occ::addBox(0, 0, -H, W, W, H);
+  }
+  occ::synchronize();
+  const int distance = gmsh::model::mesh::field::add("MathEval");
+  gmsh::model::mesh::field::setString(distance, "F",
+                                      "Sqrt(x*x + y*y + (z - (" + std::to_string(zFocus) + "))^2)");
+  gmsh::option::setNumber("Mesh.MaxNumThreads3D", 1);
+  gmsh::option::setNumber("Mesh.MaxNumThreads2D", 1);
+  gmsh::option::setNumber("Mesh.OptimizeThreshold", 0.6);
+  gradeAndMesh(distance, fine, coarse, inner, outer, 3);
+  gmsh::write(path);
+}
+
+// The same impact in 3D, a quarter model between two symmetry planes, with graded Gmsh
+// tetrahedra (the element of seed 001's sphere) on both bodies, read from .msh files through a
+// deck: the node-to-triangle contact of 3D against the same theory. The block is 30 x 30 x 15 mm
+// (whole), free; the reduced mass takes it in. The fine size, 0.15 mm, is a quarter of a*
+// (13 811 tetrahedra, 5979 steps: about 2 min on one core); the peak force's error, +1.42 %, is
+// that of the axisymmetric triangles at a sixth (+1.45 %).
+TEST(FemHertz, TetrahedralSphereOnATetrahedralBlockWithinFivePercentOfHertz) {
+  const double R = 5e-3, E = 200e9, nu = 0.3, rho = 7850, v0 = 10, W = 15e-3, H = 15e-3;
+  const double fine = 0.15e-3;
+  const double Estar = E / (2 * (1 - nu * nu));
+  const double m1 = rho * 4.0 / 3.0 * M_PI * R * R * R, m2 = rho * 4 * W * W * H;
+  const double mStar = m1 * m2 / (m1 + m2);
+  const double delta = std::pow(15 * mStar * v0 * v0 / (16 * Estar * std::sqrt(R)), 0.4);
+  const double peak = 4.0 / 3.0 * Estar * std::sqrt(R) * std::pow(delta, 1.5);
+  const double duration = 2.94 * delta / v0;
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string tag = std::to_string(getpid());
+  const std::string ball = (dir / ("shatter_hertz_ball_" + tag + ".msh")).string();
+  const std::string block = (dir / ("shatter_hertz_block_" + tag + ".msh")).string();
+  writeQuarterMesh(ball, 5, 5.01, 0, 0, 0.01, 0.15, 0.75, 1.2, 4);  // mm
+  writeQuarterMesh(block, 0, 0, 15, 15, 0, 0.15, 1.5, 1.2, 8);
+  const std::string steel =
+      "{density: 7850 kg/m^3, elastic: {young_modulus: 200 GPa, poisson_ratio: 0.3}, eos: {type: "
+      "linear}, strength: {type: elastic}}";
+  const Config cfg = test::deckFromText(
+      "problem: hertz-3d\ndimension: 3\nend_time: 40 us\nbodies:\n"
+      "  ball:\n    solver: fem\n    material: " +
+      steel +
+      "\n    resolution: 0.15 mm\n    sphere: {center: [0, 0, 5.01 mm], radius: 5 mm}\n"
+      "    mesh: {type: file, file: " +
+      ball +
+      ", scale: 1 mm}\n    velocity: [0, 0, -10 m/s]\n"
+      "  block:\n    solver: fem\n    material: " +
+      steel +
+      "\n    resolution: 0.15 mm\n    box: {min: [0, 0, -15 mm], max: [15 mm, 15 mm, 0]}\n"
+      "    mesh: {type: file, file: " +
+      block +
+      ", scale: 1 mm}\n"
+      "boundaries:\n  - {type: symmetry, plane: x = 0}\n  - {type: symmetry, plane: y = 0}\n");
+  auto s = fem::buildSolver<3>(cfg, {0, 1}, 0);
+  std::filesystem::remove(ball);
+  std::filesystem::remove(block);
+  s->initialise();
+  auto momentum = [&] {
+    double p = 0;
+    for (std::size_t n = 0; n < s->nodeCount(); ++n)
+      if (s->points().body(n) == 0) p += s->points().m(n) * s->velocities()[n].z();
+    return 4 * p;  // the whole sphere
+  };
+  const double window = 0.2e-6;
+  double t = 0, tw = 0, pw = momentum(), first = -1, last = -1, peakForce = 0;
+  long steps = 0;
+  while (t < 40e-6 && !(last > 0 && t - last > 1e-6)) {
+    step(*s, t, s->stableStep());
+    ++steps;
+    if (t - tw < window) continue;
+    const double p = momentum(), force = (p - pw) / (t - tw);
+    if (force > 1e-3 * peakForce && force > 0) {
+      if (first < 0) first = tw;
+      last = t;
+    }
+    peakForce = std::max(peakForce, force);
+    tw = t, pw = p;
+  }
+  std::printf(
+      "Hertz impact in 3D (tetrahedra, quarter model, %zu elements, %ld steps, fine size %.2f "
+      "mm = a* / %.1f): peak force %.0f N against %.0f N (%+.2f %%); contact time %.2f us against "
+      "%.2f us (%+.1f %%)\n",
+      s->elementCount(), steps, fine * 1e3, std::sqrt(R * delta) / fine, peakForce, peak,
+      100 * (peakForce / peak - 1), (last - first) * 1e6, duration * 1e6,
+      100 * ((last - first) / duration - 1));
+  EXPECT_NEAR(peakForce / peak, 1.0, 0.05);
+  EXPECT_NEAR((last - first) / duration, 1.0, 0.05);
 }
 
 }  // namespace
