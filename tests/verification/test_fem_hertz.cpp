@@ -113,8 +113,38 @@ QuadMesh blockMesh(double W, double H, double fine, double coarse, double inner,
   return collect("block");
 }
 
+// The contact force's pulse on a sphere: its peak and duration, from the rate of change of the
+// sphere's axial momentum `momentum()` (the whole body's) averaged over windows of 0.2 us, the
+// solver stepped until 1 us after the force has gone (or 40 us).
+struct Pulse {
+  double peakForce = 0, duration = 0;
+  long steps = 0;
+};
+
+template <class S, class Momentum>
+Pulse measurePulse(S& s, const Momentum& momentum) {
+  Pulse out;
+  const double window = 0.2e-6;
+  double t = 0, tw = 0, pw = momentum(), first = -1, last = -1;
+  while (t < 40e-6 && !(last > 0 && t - last > 1e-6)) {
+    step(s, t, s.stableStep());
+    ++out.steps;
+    if (t - tw < window) continue;
+    const double p = momentum(), force = (p - pw) / (t - tw);
+    if (force > 1e-3 * out.peakForce && force > 0) {
+      if (first < 0) first = tw;
+      last = t;
+    }
+    out.peakForce = std::max(out.peakForce, force);
+    tw = t, pw = p;
+  }
+  out.duration = last - first;
+  return out;
+}
+
 struct HertzRun {
-  double peakForce = 0, contactTime = 0, rebound = 0, elements = 0, steps = 0;
+  Pulse pulse;
+  double rebound = 0, elements = 0;
 };
 
 // A steel sphere (R = 5 mm) at v0 onto a free steel block (a cylinder of radius 30 mm, 30 mm
@@ -144,48 +174,44 @@ HertzRun hertzImpact(double v0, double fine, double penalty) {
   };
   HertzRun out;
   out.elements = static_cast<double>(s.elementCount());
-  const double window = 0.2e-6;
-  double t = 0, tw = 0, pw = momentum(), first = -1, last = -1;
-  while (t < 40e-6 && !(last > 0 && t - last > 1e-6)) {
-    step(s, t, s.stableStep());
-    out.steps += 1;
-    if (t - tw < window) continue;
-    const double p = momentum(), force = (p - pw) / (t - tw);
-    if (force > 1e-3 * out.peakForce && force > 0) {
-      if (first < 0) first = tw;
-      last = t;
-    }
-    out.peakForce = std::max(out.peakForce, force);
-    tw = t, pw = p;
-  }
-  out.contactTime = last - first;
+  out.pulse = measurePulse(s, momentum);
   double m = 0;
   for (std::size_t n = 0; n < ns; ++n) m += s.points().m(n);
   out.rebound = momentum() / (2 * M_PI * m);
   return out;
 }
 
-// Johnson (1985) eqs. 11.21-11.24 for two bodies of the same elastic steel: E* = E / (2 (1 -
-// nu^2)); the reduced mass m* = m1 m2 / (m1 + m2) (the block is free); the greatest approach
+// Johnson (1985) eqs. 11.21-11.24 for a steel sphere of radius R (E = 200 GPa, nu = 0.3,
+// rho = 7850 kg/m^3) at v0 on a free steel block of mass mBlock: E* = E / (2 (1 - nu^2)); the
+// reduced mass m* = m1 m2 / (m1 + m2); the greatest approach
 // delta* = (15 m* v^2 / (16 E* R^1/2))^(2/5), the peak force P* = (4/3) E* R^1/2 delta*^(3/2),
-// the contact time 2.94 delta* / v, the contact radius a* = (R delta*)^1/2. The theory is
-// quasi-static and for a* << R: here the contact lasts about 22 us against 1.7 us for a
-// longitudinal wave across the sphere; the energy radiated into the block as elastic waves is
-// about 1.04 (v / c_0)^(3/5) = 2.5 % of the impact's at v / c_0 = 2e-3 (Hunter 1957, J. Mech.
-// Phys. Solids 5, 162, as quoted by Johnson), about half of it by the peak, which lowers P* by
-// under 1 %; a* / R = 0.12. The 5 % tolerance is the FEM issue's, and the same for the contact
-// time. The fine size is a sixth of a*: at an eighth and a twelfth (0.075 and 0.05 mm) the peak
-// force moves by less than 0.1 %. The penalty's own compliance (a node sinks by about
-// p0 h / (penalty E), 6 % of delta* at penalty 1 under the peak pressure p0 = 3 P* / (2 pi a*^2))
-// shows as the difference between the two penalties: 0.8 %.
-TEST(FemHertz, SphereOnABlockPeakForceWithinFivePercentOfHertz) {
-  const double R = 5e-3, E = 200e9, nu = 0.3, rho = 7850, v0 = 10;
+// the contact time 2.94 delta* / v, the contact radius a* = (R delta*)^1/2.
+struct Hertz {
+  double delta, peak, duration, radius;
+};
+
+Hertz hertz(double R, double v0, double mBlock) {
+  const double E = 200e9, nu = 0.3, rho = 7850;
   const double Estar = E / (2 * (1 - nu * nu));
-  const double m1 = rho * 4.0 / 3.0 * M_PI * R * R * R, m2 = rho * M_PI * 30e-3 * 30e-3 * 30e-3;
-  const double mStar = m1 * m2 / (m1 + m2);
+  const double m1 = rho * 4.0 / 3.0 * M_PI * R * R * R;
+  const double mStar = m1 * mBlock / (m1 + mBlock);
   const double delta = std::pow(15 * mStar * v0 * v0 / (16 * Estar * std::sqrt(R)), 0.4);
-  const double peak = 4.0 / 3.0 * Estar * std::sqrt(R) * std::pow(delta, 1.5);
-  const double duration = 2.94 * delta / v0, a = std::sqrt(R * delta);
+  return {delta, 4.0 / 3.0 * Estar * std::sqrt(R) * std::pow(delta, 1.5), 2.94 * delta / v0,
+          std::sqrt(R * delta)};
+}
+
+// Against hertz(): the theory is quasi-static and for a* << R: here the contact lasts about 22 us
+// against 1.7 us for a longitudinal wave across the sphere; the energy radiated into the block as
+// elastic waves is about 1.04 (v / c_0)^(3/5) = 2.5 % of the impact's at v / c_0 = 2e-3 (Hunter
+// 1957, J. Mech. Phys. Solids 5, 162, as quoted by Johnson), about half of it by the peak, which
+// lowers P* by under 1 %; a* / R = 0.12. The 5 % tolerance is the FEM issue's, and the same for the
+// contact time. The fine size is a sixth of a*: at an eighth and a twelfth (0.075 and 0.05 mm) the
+// peak force moves by less than 0.1 %. The penalty's own compliance (a node sinks by about p0 h /
+// (penalty E), 6 % of delta* at penalty 1 under the peak pressure p0 = 3 P* / (2 pi a*^2)) shows as
+// the difference between the two penalties: 0.8 %.
+TEST(FemHertz, SphereOnABlockPeakForceWithinFivePercentOfHertz) {
+  const double R = 5e-3, v0 = 10;
+  const auto [delta, peak, duration, a] = hertz(R, v0, 7850 * M_PI * 30e-3 * 30e-3 * 30e-3);
   const double fine = 0.1e-3;
   const HertzRun r1 = hertzImpact(v0, fine, 1), r10 = hertzImpact(v0, fine, 10);
   std::printf(
@@ -193,16 +219,17 @@ TEST(FemHertz, SphereOnABlockPeakForceWithinFivePercentOfHertz) {
       "elements), delta* = %.1f um\n  peak force: Hertz %.0f N; FEM %.0f N (%+.2f %%) with "
       "penalty 1, %.0f N (%+.2f %%) with penalty 10\n  contact time: Hertz %.2f us; FEM %.2f / "
       "%.2f us (%+.1f / %+.1f %%)\n  rebound %.3f / %.3f m/s (restitution %.3f / %.3f); %.0f "
-      "triangles, %.0f / %.0f steps\n",
-      v0, a * 1e3, a / fine, delta * 1e6, peak, r1.peakForce, 100 * (r1.peakForce / peak - 1),
-      r10.peakForce, 100 * (r10.peakForce / peak - 1), duration * 1e6, r1.contactTime * 1e6,
-      r10.contactTime * 1e6, 100 * (r1.contactTime / duration - 1),
-      100 * (r10.contactTime / duration - 1), r1.rebound, r10.rebound, r1.rebound / v0,
-      r10.rebound / v0, r1.elements, r1.steps, r10.steps);
-  EXPECT_NEAR(r1.peakForce / peak, 1.0, 0.05);
-  EXPECT_NEAR(r10.peakForce / peak, 1.0, 0.05);
-  EXPECT_NEAR(r1.contactTime / duration, 1.0, 0.05);
-  EXPECT_NEAR(r10.contactTime / duration, 1.0, 0.05);
+      "triangles, %ld / %ld steps\n",
+      v0, a * 1e3, a / fine, delta * 1e6, peak, r1.pulse.peakForce,
+      100 * (r1.pulse.peakForce / peak - 1), r10.pulse.peakForce,
+      100 * (r10.pulse.peakForce / peak - 1), duration * 1e6, r1.pulse.duration * 1e6,
+      r10.pulse.duration * 1e6, 100 * (r1.pulse.duration / duration - 1),
+      100 * (r10.pulse.duration / duration - 1), r1.rebound, r10.rebound, r1.rebound / v0,
+      r10.rebound / v0, r1.elements, r1.pulse.steps, r10.pulse.steps);
+  EXPECT_NEAR(r1.pulse.peakForce / peak, 1.0, 0.05);
+  EXPECT_NEAR(r10.pulse.peakForce / peak, 1.0, 0.05);
+  EXPECT_NEAR(r1.pulse.duration / duration, 1.0, 0.05);
+  EXPECT_NEAR(r10.pulse.duration / duration, 1.0, 0.05);
   EXPECT_GT(r1.rebound, 0.9 * v0);  // an elastic bounce (restitution 0.978)
 }
 
@@ -242,14 +269,8 @@ void writeQuarterMesh(const std::string& path, double R, double zc, double W, do
 // (13 811 tetrahedra, 5979 steps: about 2 min on one core); the peak force's error, +1.42 %, is
 // that of the axisymmetric triangles at a sixth (+1.45 %).
 TEST(FemHertz, TetrahedralSphereOnATetrahedralBlockWithinFivePercentOfHertz) {
-  const double R = 5e-3, E = 200e9, nu = 0.3, rho = 7850, v0 = 10, W = 15e-3, H = 15e-3;
-  const double fine = 0.15e-3;
-  const double Estar = E / (2 * (1 - nu * nu));
-  const double m1 = rho * 4.0 / 3.0 * M_PI * R * R * R, m2 = rho * 4 * W * W * H;
-  const double mStar = m1 * m2 / (m1 + m2);
-  const double delta = std::pow(15 * mStar * v0 * v0 / (16 * Estar * std::sqrt(R)), 0.4);
-  const double peak = 4.0 / 3.0 * Estar * std::sqrt(R) * std::pow(delta, 1.5);
-  const double duration = 2.94 * delta / v0;
+  const double R = 5e-3, v0 = 10, W = 15e-3, H = 15e-3, fine = 0.15e-3;
+  const auto [delta, peak, duration, a] = hertz(R, v0, 7850 * 4 * W * W * H);
   const auto dir = std::filesystem::temp_directory_path();
   const std::string tag = std::to_string(getpid());
   const std::string ball = (dir / ("shatter_hertz_ball_" + tag + ".msh")).string();
@@ -284,30 +305,16 @@ TEST(FemHertz, TetrahedralSphereOnATetrahedralBlockWithinFivePercentOfHertz) {
       if (s->points().body(n) == 0) p += s->points().m(n) * s->velocities()[n].z();
     return 4 * p;  // the whole sphere
   };
-  const double window = 0.2e-6;
-  double t = 0, tw = 0, pw = momentum(), first = -1, last = -1, peakForce = 0;
-  long steps = 0;
-  while (t < 40e-6 && !(last > 0 && t - last > 1e-6)) {
-    step(*s, t, s->stableStep());
-    ++steps;
-    if (t - tw < window) continue;
-    const double p = momentum(), force = (p - pw) / (t - tw);
-    if (force > 1e-3 * peakForce && force > 0) {
-      if (first < 0) first = tw;
-      last = t;
-    }
-    peakForce = std::max(peakForce, force);
-    tw = t, pw = p;
-  }
+  const Pulse r = measurePulse(*s, momentum);
   std::printf(
       "Hertz impact in 3D (tetrahedra, quarter model, %zu elements, %ld steps, fine size %.2f "
       "mm = a* / %.1f): peak force %.0f N against %.0f N (%+.2f %%); contact time %.2f us against "
       "%.2f us (%+.1f %%)\n",
-      s->elementCount(), steps, fine * 1e3, std::sqrt(R * delta) / fine, peakForce, peak,
-      100 * (peakForce / peak - 1), (last - first) * 1e6, duration * 1e6,
-      100 * ((last - first) / duration - 1));
-  EXPECT_NEAR(peakForce / peak, 1.0, 0.05);
-  EXPECT_NEAR((last - first) / duration, 1.0, 0.05);
+      s->elementCount(), r.steps, fine * 1e3, a / fine, r.peakForce, peak,
+      100 * (r.peakForce / peak - 1), r.duration * 1e6, duration * 1e6,
+      100 * (r.duration / duration - 1));
+  EXPECT_NEAR(r.peakForce / peak, 1.0, 0.05);
+  EXPECT_NEAR(r.duration / duration, 1.0, 0.05);
 }
 
 }  // namespace
