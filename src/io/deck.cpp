@@ -234,8 +234,19 @@ void readSph(const YamlReader& r, const YAML::Node& n, sph::Options& o) {
   o.artificialStressExponent = r.quantity(n, "artificial_stress_exponent", dim::none,
                                           Range{1.0, 10.0}, o.artificialStressExponent);
   o.xsph = r.quantity(n, "xsph", dim::none, Range{0.0, 1.0}, o.xsph);
-  if (n["gradient_correction"])
-    o.gradientCorrection = r.boolean(n["gradient_correction"], "gradient_correction");
+  // true: the velocity gradient; consistent: also the stress divergence, its dual.
+  if (n["gradient_correction"]) {
+    const YAML::Node& g = n["gradient_correction"];
+    const std::string t = r.text(g, "gradient_correction");
+    if (t == "consistent")
+      o.gradientCorrection = o.correctedForces = true;
+    else if (t == "true" || t == "yes" || t == "on")
+      o.gradientCorrection = true, o.correctedForces = false;
+    else if (t == "false" || t == "no" || t == "off")
+      o.gradientCorrection = o.correctedForces = false;
+    else
+      r.fail(g, "gradient_correction must be true, false or consistent, got '" + t + "'");
+  }
   o.cfl = r.quantity(n, "cfl", dim::none, Range{0.0, 1.0, true, false}, o.cfl);
   o.sortEvery =
       static_cast<int>(r.quantity(n, "sort_every", dim::none, Range{0.0, 1e6}, o.sortEvery));

@@ -24,8 +24,9 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Reflection of a 3 x 3 tensor through the plane normal to `axis`.
-Mat3 reflect(Mat3 S, int axis) {
+// Reflection of a tensor through the plane normal to `axis`.
+template <class M>
+M reflect(M S, int axis) {
   S.row(axis) *= -1.0;
   S.col(axis) *= -1.0;
   return S;
@@ -414,12 +415,19 @@ void Solver<Dim>::velocityGradients() {
       volume_[i] = p_.m[i] / (p_.rho[i] * hoopR_[i]);  // area in the (r, z) plane
     }
     kappa_.resize(p_.nReal);
+    if (options_.correctedForces) correction_.resize(p_.size());
     gradientLoop<true>();
   } else {
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < all; ++i) volume_[i] = p_.m[i] / p_.rho[i];
+    if (options_.correctedForces) correction_.resize(p_.size());
     gradientLoop<false>();
   }
+  // An image's correction is its source's mirrored (a source precedes its images).
+  if (options_.correctedForces)
+    for (std::size_t g = 0; g < ghostSource_.size(); ++g)
+      correction_[p_.nReal + g] =
+          reflect(correction_[ghostSource_[g]], planes_[ghostPlane_[g]].axis);
 }
 
 template <int Dim>
@@ -485,8 +493,13 @@ void Solver<Dim>::gradientLoop() {
       grad /= p_.rho[i] * hoopR_[i];
       kappa_[i] = slopeSigned > 0.0 ? std::clamp(slopeReflected / slopeSigned, 0.0, 1.0) : 1.0;
     }
-    if (options_.gradientCorrection && std::abs(moment.determinant()) > 1e-3)
-      grad = grad * moment.inverse();
+    if (options_.gradientCorrection && std::abs(moment.determinant()) > 1e-3) {
+      const Mat<Dim> inverse = moment.inverse();
+      grad = grad * inverse;
+      if (options_.correctedForces) correction_[i] = inverse.transpose();
+    } else if (options_.correctedForces) {
+      correction_[i].setIdentity();
+    }
     p_.gradV[i] = grad;
     p_.xsph[i] = options_.xsph * smooth;
   }
@@ -616,6 +629,12 @@ void Solver<Dim>::forces(double dt) {
       compressiveRho2_[i] =
           eig.eigenvectors() * negative.asDiagonal() * eig.eigenvectors().transpose();
     }
+  }
+  // Bonet & Lok (1999): each particle's stress term acts through its corrected kernel gradient,
+  // sigma_i / rho_i^2 (M_i^-T grad W); the compressive parts (contact) stay uncorrected.
+  if (options_.correctedForces) {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < all; ++i) sigmaRho2_[i] = sigmaRho2_[i] * correction_[i];
   }
   rates_.resize(p_.nReal);
   wallForcePart_.resize(p_.nReal * static_cast<std::size_t>(nWalls_));
@@ -838,7 +857,7 @@ std::size_t Solver<Dim>::memoryBytes() const {
   p.forEachRealField([&](const char*, const auto& v) { add(v); });
   add(p_.R), add(p_.gradV), add(p_.muMax);
   add(nl_.offset), add(nl_.index), add(radius_), add(sigmaRho2_), add(compressiveRho2_);
-  add(hoopR_), add(hoopStress_), add(kappa_);
+  add(hoopR_), add(hoopStress_), add(kappa_), add(correction_);
   bytes += cells_.memoryBytes();
   add(ghostSource_), add(ghostPlane_), add(rates_), add(wallForcePart_), add(limiter_);
   add(vol0Real_), add(refX_), add(refV_), add(refW_), add(refH_), add(shapeInv_), add(defGrad_);

@@ -65,9 +65,15 @@ struct Options {
   double artificialStressExponent = 4.0;  // n of Gray et al. (2001)
   double xsph = 0.0;                      // XSPH epsilon (Monaghan 1989); 0 turns it off
   bool gradientCorrection = false;        // Randles-Libersky corrected velocity gradient
-  double cfl = 0.3;                       // Courant number
-  int sortEvery = 50;                     // steps between space-filling-curve reorderings
-  bool axisymmetric = false;              // Dim = 2 only: (r, z) meridian plane, masses per radian
+  // With gradientCorrection: the stress divergence through the same corrected kernel gradient,
+  // f_i = sum_j m_i m_j (sigma_i / rho_i^2 M_i^-T + sigma_j / rho_j^2 M_j^-T) grad_i W_ij
+  // (Bonet & Lok 1999, Comput. Methods Appl. Mech. Engrg. 180, 97), the dual of the
+  // corrected velocity gradient: antisymmetric in the pair, so momentum and energy are conserved
+  // as before, and a free surface carries the correct stiffness.
+  bool correctedForces = false;
+  double cfl = 0.3;           // Courant number
+  int sortEvery = 50;         // steps between space-filling-curve reorderings
+  bool axisymmetric = false;  // Dim = 2 only: (r, z) meridian plane, masses per radian
   // The total-Lagrangian formulation (see total_lagrangian.cpp): neighbours, kernels and their
   // corrected gradients in the reference configuration; the deformation gradient is exact for
   // any linear motion, and no tensile instability arises. Bodies keep their neighbours, so they
@@ -278,10 +284,11 @@ class Solver {
   Budgets budgets_;
   double buildTime_ = 0;  // time of the last neighbour build (the planes' positions then)
   std::vector<double> radius_;
-  std::vector<double> volume_;      // m / rho per particle (axisymmetric: m / (rho r), area)
-  std::vector<double> hoopR_;       // axisymmetric: hoopRadius of each particle, m
-  std::vector<double> hoopStress_;  // axisymmetric: sigma_thth / (rho r) per real particle
-  std::vector<double> kappa_;       // axisymmetric: kappa_i per real particle (see above)
+  std::vector<double> volume_;        // m / rho per particle (axisymmetric: m / (rho r), area)
+  std::vector<double> hoopR_;         // axisymmetric: hoopRadius of each particle, m
+  std::vector<double> hoopStress_;    // axisymmetric: sigma_thth / (rho r) per real particle
+  std::vector<double> kappa_;         // axisymmetric: kappa_i per real particle (see above)
+  std::vector<Mat<Dim>> correction_;  // correctedForces: M_i^-T per particle, images included
   // (2 nBodies_)^2: bodies nBodies_.. are the stonewall images of bodies 0.., bonded to nothing.
   std::vector<std::uint8_t> bonded_;
   int nBodies_ = 0;

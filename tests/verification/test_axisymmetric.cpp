@@ -14,6 +14,7 @@
 #include <string>
 
 #include "geometry/axisymmetric.hpp"
+#include "support/conservation.hpp"
 #include "support/deck.hpp"
 #include "support/taylor_shape.hpp"
 
@@ -105,34 +106,27 @@ TEST(Axisymmetric, LongitudinalWaveNearTheAxisWithinOnePercent) {
   EXPECT_NEAR(measured / cL, 1.0, 0.01);
 }
 
-// A thin steel rod (radius 2 mm) struck end-on by a short rod of the same radius: after many
-// radii the pulse should travel at the bar speed c0 = sqrt(E / rho) (Kolsky 1963, eq. 3.3), not
-// at the plane-strain bar speed c0 / sqrt(1 - nu^2) (4.8 % faster for nu = 0.3). Disabled: at 8
-// particles per radius the present formulation gives 4862 m/s, 3.7 % below c0, and 1.6 % below
-// it at 16 (0.125 mm, 4 min on 2 cores): it converges, at first order, as the same strip in plane
-// strain does onto its own bar speed (-1.85 % and -0.51 %). The gap is a free-surface error of
-// the updated-Lagrangian formulation, not of its axisymmetric terms: it scales with the spacing
-// times the surface-to-volume ratio, and a plane-strain strip 2 mm wide (the rod's ratio) is
-// 4.6 % slow; the kernel-gradient correction takes it to -2.15 % here. The test is kept to measure
-// that gap.
-// The total-Lagrangian formulation carries the bar speed to 0.02 % at 8 particles per radius
-// (TotalLagrangian.AxisymmetricThinRodCarriesTheBarSpeed).
-TEST(Axisymmetric, DISABLED_BarWaveSpeedInAThinRodWithinOnePercent) {
+namespace {
+
+// The front speed of the pulse that a short flyer of the same section sends into a long elastic
+// steel strip 2 mm wide or rod of radius 2 mm (8 particles across either), 40 mm and 120 mm from
+// the struck end: the times at which the mean axial velocity of the particle rows there reaches
+// v0 / 4 (the pulse carries v0 / 2), m/s.
+double thinBarFront(const std::string& dimension, const std::string& sph) {
   const double dx = 0.25e-3, v0 = 10.0;
+  // The same box: in plane strain both sides of the strip are free, axisymmetric x = 0 is the
+  // axis.
   const std::string deck =
-      "problem: axisymmetric-rod\ndimension: axisymmetric\nend_time: 1 ms\n"
-      "bodies:\n"
-      "  flyer: {material: " +
-      std::string(kSteel) +
-      ", resolution: 0.25 mm, box: {min: [0, -20 mm], max: [2 mm, 0]}, velocity: [0, 10 m/s]}\n"
-      "  rod: {material: " +
-      std::string(kSteel) + ", resolution: 0.25 mm, box: {min: [0, 0], max: [2 mm, 170 mm]}}\n";
+      "problem: thin-bar\ndimension: " + dimension +
+      "\nend_time: 1 ms\nbodies:\n  flyer: {material: " + kSteel +
+      ", resolution: 0.25 mm, box: {min: [0, -20 mm], max: [2 mm, 0]}, velocity: [0, 10 m/s]}\n  "
+      "rod: {material: " +
+      kSteel + ", resolution: 0.25 mm, box: {min: [0, 0], max: [2 mm, 170 mm]}}\n" + sph;
   auto solver = buildSolver<2>(test::deckFromText(deck));
   solver.initialise();
-  const double c0 = std::sqrt(200e9 / 7850), cPlane = c0 / std::sqrt(1 - 0.3 * 0.3);
+  const double c0 = std::sqrt(200e9 / 7850);
   const double z1 = 0.04 + 0.5 * dx, z2 = 0.12 + 0.5 * dx;  // lattice rows
   double t1 = -1, t2 = -1, prev = 0;
-  // The pulse carries v0/2; its front passes a section when the section reaches v0/4.
   while ((t1 < 0 || t2 < 0) && solver.time() < 0.15 / c0) {
     prev = solver.time();
     solver.step();
@@ -140,15 +134,44 @@ TEST(Axisymmetric, DISABLED_BarWaveSpeedInAThinRodWithinOnePercent) {
     if (t1 < 0 && sectionVelocity(p, 1, z1, dx) > 0.25 * v0) t1 = 0.5 * (prev + solver.time());
     if (t2 < 0 && sectionVelocity(p, 1, z2, dx) > 0.25 * v0) t2 = 0.5 * (prev + solver.time());
   }
-  ASSERT_GT(t1, 0);
-  ASSERT_GT(t2, 0);
-  const double measured = (z2 - z1) / (t2 - t1);
-  std::printf("rod: %ld steps\n", solver.steps());
+  EXPECT_GT(t1, 0);
+  EXPECT_GT(t2, 0);
+  return (z2 - z1) / (t2 - t1);
+}
+
+}  // namespace
+
+// A thin steel rod (radius 2 mm) struck end-on by a short rod of the same radius: after many
+// radii the pulse travels at the bar speed c0 = sqrt(E / rho) (Kolsky 1963, eq. 3.3), not at the
+// plane-strain bar speed c0 / sqrt(1 - nu^2) (4.8 % faster for nu = 0.3). With
+// gradient_correction: consistent (the stress divergence through the corrected kernel gradient,
+// sph/solver.hpp): -0.05 %. The uncorrected forces give -3.68 % with the plain gradient and
+// -2.15 % with the corrected one (converging at first order: -1.6 % at 16 particles per radius):
+// the truncated kernels of the free surface make the rod too soft in bending its section, an
+// error of the updated-Lagrangian formulation, not of its axisymmetric terms, which the planar
+// strip below shows as well. The total-Lagrangian formulation, corrected both ways, gives +0.02 %
+// (TotalLagrangian.AxisymmetricThinRodCarriesTheBarSpeed).
+TEST(Axisymmetric, BarWaveSpeedInAThinRodWithinOnePercent) {
+  const double c0 = std::sqrt(200e9 / 7850);
+  const double c = thinBarFront("axisymmetric", "sph: {gradient_correction: consistent}\n");
   std::printf(
-      "axisymmetric rod: bar wave %.1f m/s, sqrt(E/rho) = %.1f m/s (error %+.2f %%), plane-strain "
-      "bar speed %.1f m/s\n",
-      measured, c0, 100 * (measured / c0 - 1), cPlane);
-  EXPECT_NEAR(measured / c0, 1.0, 0.01);
+      "axisymmetric rod, consistent correction: bar wave %.1f m/s, sqrt(E/rho) = %.1f m/s "
+      "(%+.2f %%)\n",
+      c, c0, 100 * (c / c0 - 1));
+  EXPECT_NEAR(c / c0, 1.0, 0.01);
+}
+
+// The same in plane strain: a strip 2 mm wide (both sides free: the rod's surface-to-volume
+// ratio) carries c0 / sqrt(1 - nu^2), the bar speed of a plate in plane strain. The uncorrected
+// forces give -4.6 % (plain gradient) and -2.6 % (corrected gradient).
+TEST(Axisymmetric, PlaneStrainStripCarriesItsBarSpeedWithTheConsistentCorrection) {
+  const double cPlane = std::sqrt(200e9 / 7850 / (1 - 0.3 * 0.3));
+  const double c = thinBarFront("2", "sph: {gradient_correction: consistent}\n");
+  std::printf(
+      "plane-strain strip, consistent correction: bar wave %.1f m/s, sqrt(E / (rho (1 - "
+      "nu^2))) = %.1f m/s (%+.2f %%)\n",
+      c, cPlane, 100 * (c / cPlane - 1));
+  EXPECT_NEAR(c / cPlane, 1.0, 0.01);
 }
 
 namespace {
@@ -178,61 +201,62 @@ bodies:
 // (~1e-15 per step, summed). Energy: the hoop force and its work use the same coefficient, so
 // only the leapfrog error remains, as in the planar test (test_conservation.cpp: 0.5 %).
 TEST(Axisymmetric, ConservesMassAxialMomentumAndEnergy) {
-  const Config cfg = test::deckFromText(kImpact);
-  auto solver = buildSolver<2>(cfg);
-  solver.initialise();
-  const auto& p = solver.particles();
-  double plateMass = 0;
-  for (std::size_t i = 0; i < p.nReal; ++i)
-    if (p.body[i] == 1) plateMass += kFullTurn * p.m[i];
-  const double exactMass = 2700 * std::numbers::pi * 0.015 * 0.015 * 0.007;
-  const auto t0 = solver.totals();
-  const double e0 = t0.kinetic + t0.internal;
-  double worstEnergy = 0, worstMomentum = 0;
-  while (solver.time() < 40e-6) {
-    solver.step();
+  for (const char* sph : {"", "sph: {gradient_correction: consistent}\n"}) {
+    const Config cfg = test::deckFromText(std::string(kImpact) + sph);
+    auto solver = buildSolver<2>(cfg);
+    solver.initialise();
+    const auto& p = solver.particles();
+    double plateMass = 0;
+    for (std::size_t i = 0; i < p.nReal; ++i)
+      if (p.body[i] == 1) plateMass += kFullTurn * p.m[i];
+    const double exactMass = 2700 * std::numbers::pi * 0.015 * 0.015 * 0.007;
+    const double e0 = solver.totals().kinetic + solver.totals().internal;
+    const auto [worstEnergy, worstMomentum] = test::worstEnergyAndMomentumErrors(solver, 40e-6);
     const auto t = solver.totals();
-    worstEnergy = std::max(worstEnergy, std::abs(t.kinetic + t.internal - e0) / e0);
-    worstMomentum = std::max(worstMomentum, (t.momentum - t0.momentum).norm() / t0.momentumScale);
+    double rMin = 1;
+    for (std::size_t i = 0; i < p.nReal; ++i) rMin = std::min(rMin, p.x[i][0]);
+    std::printf(
+        "axisymmetric impact%s: disc mass error %.1e, worst axial momentum error %.2e, energy "
+        "error "
+        "%.2e, internal energy %.1f %% of the initial, kinetic %.1f %%, smallest r %.3f mm, %ld "
+        "steps\n",
+        *sph ? " (consistent correction)" : "", plateMass / exactMass - 1, worstMomentum,
+        worstEnergy, 100 * t.internal / e0, 100 * t.kinetic / e0, rMin * 1e3, solver.steps());
+    EXPECT_NEAR(plateMass / exactMass, 1.0, 1e-12);
+    EXPECT_GT(t.internal, 0.05 * e0);  // the ball hit the disc
+    EXPECT_LT(worstMomentum, 1e-12);
+    EXPECT_LT(worstEnergy, 5e-3);
   }
-  const auto t = solver.totals();
-  double rMin = 1;
-  for (std::size_t i = 0; i < p.nReal; ++i) rMin = std::min(rMin, p.x[i][0]);
-  std::printf(
-      "axisymmetric impact: disc mass error %.1e, worst axial momentum error %.2e, energy error "
-      "%.2e, internal energy %.1f %% of the initial, kinetic %.1f %%, smallest r %.3f mm, %ld "
-      "steps\n",
-      plateMass / exactMass - 1, worstMomentum, worstEnergy, 100 * t.internal / e0,
-      100 * t.kinetic / e0, rMin * 1e3, solver.steps());
-  EXPECT_NEAR(plateMass / exactMass, 1.0, 1e-12);
-  EXPECT_GT(t.internal, 0.05 * e0);  // the ball hit the disc
-  EXPECT_LT(worstMomentum, 1e-12);
-  EXPECT_LT(worstEnergy, 5e-3);
 }
 
 // A uniformly compressed cylinder at rest next to the axis: the hoop term must balance the
 // r-weighted pair term, so particles within a kernel of the axis are not pushed off it.
 TEST(Axisymmetric, UniformPressureStaysInEquilibriumAtTheAxis) {
-  auto solver = buildSolver<2>(test::deckFromText(
-      "problem: axis-equilibrium\ndimension: axisymmetric\nend_time: 1 us\n"
-      "bodies:\n  bar: {material: " +
-      std::string(kSteel) +
-      ", resolution: 0.25 mm, internal_energy: 0, box: {min: [0, 0], max: [5 mm, 5 mm]}}\n"));
-  auto& p = solver.particles();
-  for (std::size_t i = 0; i < p.nReal; ++i) p.rho[i] *= 1.01;  // 1 % compression, ~1.7 GPa
-  solver.initialise();
-  double worstAxis = 0, worstBulk = 0, reference = 0;
-  for (std::size_t i = 0; i < p.nReal; ++i) {
-    const double r = p.x[i][0], z = p.x[i][1];
-    if (z < 1.5e-3 || z > 3.5e-3) continue;  // away from the end faces
-    // Scale: the pressure gradient over one spacing, p / (rho dx).
-    reference = std::max(reference, -p.state[i].sigma()(0, 0) / (p.rho[i] * 0.25e-3));
-    if (r < 1e-3) worstAxis = std::max(worstAxis, std::abs(p.a[i][0]));
-    if (r > 1e-3 && r < 3.5e-3) worstBulk = std::max(worstBulk, std::abs(p.a[i][0]));
+  for (const char* sph : {"", "sph: {gradient_correction: consistent}\n"}) {
+    auto solver = buildSolver<2>(test::deckFromText(
+        "problem: axis-equilibrium\ndimension: axisymmetric\nend_time: 1 us\n"
+        "bodies:\n  bar: {material: " +
+        std::string(kSteel) +
+        ", resolution: 0.25 mm, internal_energy: 0, box: {min: [0, 0], max: [5 mm, 5 mm]}}\n" +
+        sph));
+    auto& p = solver.particles();
+    for (std::size_t i = 0; i < p.nReal; ++i) p.rho[i] *= 1.01;  // 1 % compression, ~1.7 GPa
+    solver.initialise();
+    double worstAxis = 0, worstBulk = 0, reference = 0;
+    for (std::size_t i = 0; i < p.nReal; ++i) {
+      const double r = p.x[i][0], z = p.x[i][1];
+      if (z < 1.5e-3 || z > 3.5e-3) continue;  // away from the end faces
+      // Scale: the pressure gradient over one spacing, p / (rho dx).
+      reference = std::max(reference, -p.state[i].sigma()(0, 0) / (p.rho[i] * 0.25e-3));
+      if (r < 1e-3) worstAxis = std::max(worstAxis, std::abs(p.a[i][0]));
+      if (r > 1e-3 && r < 3.5e-3) worstBulk = std::max(worstBulk, std::abs(p.a[i][0]));
+    }
+    std::printf(
+        "uniform pressure%s: |a_r| near the axis %.2e, in the bulk %.2e (p/(rho dx) %.2e)\n",
+        *sph ? " (consistent correction)" : "", worstAxis / reference, worstBulk / reference,
+        reference);
+    EXPECT_LT(worstAxis, 0.02 * reference);
   }
-  std::printf("uniform pressure: |a_r| near the axis %.2e, in the bulk %.2e (p/(rho dx) %.2e)\n",
-              worstAxis / reference, worstBulk / reference, reference);
-  EXPECT_LT(worstAxis, 0.02 * reference);
 }
 
 namespace {

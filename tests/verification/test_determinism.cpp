@@ -15,7 +15,7 @@ constexpr const char* kDeck = R"(
 problem: determinism
 dimension: 3
 end_time: 1 ms
-sph: {artificial_stress: 0.3, xsph: 0.3, gradient_correction: true, sort_every: 20, shear_limiter: balsara,
+sph: {artificial_stress: 0.3, xsph: 0.3, gradient_correction: consistent, sort_every: 20, shear_limiter: balsara,
       viscosity_switch: morris-monaghan}
 boundaries:
   - {type: roller, plane: x = -6 mm}

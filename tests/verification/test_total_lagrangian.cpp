@@ -195,8 +195,8 @@ struct SphProbe {
 // A thin steel rod (radius 2 mm, 8 particles across) at 10 m/s onto a stonewall, axisymmetric:
 // many radii from the wall the front travels at the bar speed sqrt(E / rho) (Kolsky 1963, eq.
 // 3.3), 4.8 % below the plane-strain bar speed. The updated form gives -3.7 % on a rod struck by
-// a rod (Axisymmetric.DISABLED_BarWaveSpeedInAThinRodWithinOnePercent); the FEM quadrilaterals
-// -0.43 %.
+// a rod, and -0.05 % with gradient_correction: consistent
+// (Axisymmetric.BarWaveSpeedInAThinRodWithinOnePercent); the FEM quadrilaterals -0.43 %.
 TEST(TotalLagrangian, AxisymmetricThinRodCarriesTheBarSpeed) {
   const double dx = 0.25e-3, v0 = 10, c0 = std::sqrt(200e9 / 7850);
   auto solver = buildSolver<2>(test::deckFromText(R"(
