@@ -11,6 +11,11 @@ endif()
 
 option(SHATTER_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SHATTER_BUILD_BENCH "Build the benchmarks" ON)
+# Code for the build machine's own vector unit (-march=native): the hexahedron kernel runs as
+# many elements at once as a vector register holds (fem/hex8_batch.hpp). No fused multiply-add
+# contraction (-ffp-contract=off), so each operation rounds as in a portable build; results of
+# the two builds still differ by round-off where Eigen orders a reduction by the vector width.
+option(SHATTER_NATIVE "Tune for the build machine's CPU" ON)
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -25,6 +30,9 @@ find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 
 add_compile_options(-Wall -Wextra -Werror -Wno-maybe-uninitialized)
+if(SHATTER_NATIVE)
+  add_compile_options(-march=native -ffp-contract=off)
+endif()
 if(SHATTER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -27,10 +27,13 @@ struct Options {
   // erosion exposed (a node or a face not on the surface before) and the rest of the surface.
   // All: every surface node and face of every body.
   SelfContact selfContact = SelfContact::Eroding;
-  double cfl = 0.9;
+  double cfl = 0.9;  // fraction of the element's stable step l_e / (Q + sqrt(Q^2 + c^2))
   // 2D only: the meridian plane (r, z) of a body of revolution (`dimension: axisymmetric`, not a
   // key of the `fem:` block).
-  bool axisymmetric = false;  // fraction of the element's stable step l_e / (Q + sqrt(Q^2 + c^2))
+  bool axisymmetric = false;
+  // 3D: hexahedra in runs of hex8::kLanes through the batched kernel (hex8_batch.hpp). Not a deck
+  // key: the two paths give the same results bit for bit, which a test checks by turning it off.
+  bool batched = true;
 };
 
 }  // namespace shatter::fem

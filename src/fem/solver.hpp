@@ -96,6 +96,7 @@
 #include <vector>
 
 #include "fem/element.hpp"
+#include "fem/hex8_batch.hpp"
 #include "fem/hex_mesh.hpp"
 #include "fem/options.hpp"
 #include "material/material.hpp"
@@ -159,6 +160,7 @@ class Solver final : public BodySolver<Dim> {
   const std::vector<V>& accelerations() const { return a_; }
   const PointState& state(std::size_t e) const { return state_[e]; }
   PointState& state(std::size_t e) { return state_[e]; }
+  bool eroded(std::size_t e) const { return eroded_[e] != 0; }
   double volume(std::size_t e) const;  // current volume, m^3 (2D: m^2, or m^3 per radian)
   double hourglassEnergy() const;      // work done against the hourglass forces, J
 
@@ -170,6 +172,24 @@ class Solver final : public BodySolver<Dim> {
   void findContacts(double dt);
   void findWalls(double time, double dt);
   void elementForces(double time, double dt);
+  // The element loop's parts. ElementGeometry: the element's volume (2D per metre, or per
+  // radian) now and at mid-step, its mean radius (axisymmetric; else 1), its length for the
+  // bulk viscosity and the material (cbrt V) and its characteristic length for the step.
+  struct ElementGeometry {
+    double Vol = 0, Vm = 0, r = 1, l = 0, le = 0;
+  };
+  // Element e's forces into force_[e]; true if it eroded in this step.
+  bool elementForce(std::int64_t e, double time, double dt);
+  // Hexahedra e0 .. e0 + kLanes - 1 (3D, none eroded) at once, as elementForce() each.
+  static constexpr int kLanes = hex8::kLanes;
+  bool hexBatch(std::int64_t e0, double time, double dt);
+  // The material update from kin, the density, energy, bulk viscosity, stable step and erosion
+  // of element e (x: its nodes relative to its first); the stress with the bulk viscosity into
+  // sigma; returns the sound speed.
+  double elementStress(std::int64_t e, PointKinematics& kin, const ElementGeometry& g, const V* x,
+                       double time, double dt, Mat3& sigma, bool& erodedNow);
+  // The viscous hourglass form's bound on the step (scaleGamma2: its scale times max |gamma|^2).
+  void dampHourglassStep(std::int64_t e, double scaleGamma2, double Vol);
   void gatherForces();
   void checkState(double time) const;
   // The lumped mass of node n: the shares of its elements that have not become particles,
