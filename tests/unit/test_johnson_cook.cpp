@@ -55,6 +55,26 @@ TEST(JohnsonCook, FlowStressFollowsTheClosedForm) {
   }
 }
 
+// The radial return solves q - 3 G dl = sigma_y(eps_p + dl) from either start: a point yielding
+// for the first time (from the perfectly plastic bound) and one that has flowed (from the tangent
+// at its plastic strain), each with a strain increment that takes the trial stress far beyond
+// the yield stress. The returned stress lies on the yield surface to the solver's tolerance
+// (1e-14 in dl, a relative 1e-12 in stress with the hardening slope and 3 G).
+TEST(JohnsonCook, ReturnLandsOnTheYieldSurfaceFromEitherStart) {
+  Material m = johnsonCookSteel(0.0);  // isothermal
+  m.failure = NoFailure{};
+  const auto& jc = std::get<JohnsonCookStrength>(m.strength);
+  const double rate = 1e5, dt = 1e-7;  // a shear strain of 0.01 per step, 20 x the yield strain
+  PointState s;
+  for (int stepNo = 0; stepNo < 3; ++stepNo) {
+    const double before = s.eps_p;
+    m.update(pureShear(rate, 7830, dt), s);
+    const double onSurface = jc.flowStress(s.eps_p, rate / std::sqrt(3.0), 294);
+    EXPECT_GT(s.eps_p, before + 1e-3);
+    EXPECT_NEAR(vonMises(s.S) / onSurface, 1.0, 1e-12) << "step " << stepNo;
+  }
+}
+
 TEST(JohnsonCook, AdiabaticTemperatureRise) {
   Material m = johnsonCookSteel(477.0);
   m.failure = NoFailure{};
