@@ -41,6 +41,13 @@ endif()
 file(GLOB_RECURSE SHATTER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER SHATTER_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 add_library(shatter_lib STATIC ${SHATTER_SOURCES})
+if(SHATTER_NATIVE)
+  # The FDEM triangle and joint loops run 11 % slower with the wider vectors (measured on an
+  # AVX-512 machine: 6.9e6 against 7.8e6 triangle-steps/s): their sources keep x86-64's baseline.
+  file(GLOB SHATTER_FDEM_SOURCES CONFIGURE_DEPENDS src/fdem/*.cpp)
+  set_source_files_properties(${SHATTER_FDEM_SOURCES} PROPERTIES COMPILE_OPTIONS
+                              "-march=x86-64;-mtune=generic")
+endif()
 target_include_directories(shatter_lib PUBLIC src)
 target_compile_definitions(shatter_lib PUBLIC
   SHATTER_VERSION="${PROJECT_VERSION}"
