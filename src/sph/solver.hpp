@@ -69,7 +69,9 @@ struct Options {
   // f_i = sum_j m_i m_j (sigma_i / rho_i^2 M_i^-T + sigma_j / rho_j^2 M_j^-T) grad_i W_ij
   // (Bonet & Lok 1999, Comput. Methods Appl. Mech. Engrg. 180, 97), the dual of the
   // corrected velocity gradient: antisymmetric in the pair, so momentum and energy are conserved
-  // as before, and a free surface carries the correct stiffness.
+  // as before, and a free surface carries the correct stiffness. Pairs of bodies in contact keep
+  // the plain gradient (their compressive parts); a stonewall pair's push-or-not test reads the
+  // normal component of the corrected sum.
   bool correctedForces = false;
   double cfl = 0.3;           // Courant number
   int sortEvery = 50;         // steps between space-filling-curve reorderings
