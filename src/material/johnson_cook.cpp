@@ -35,12 +35,11 @@ void JohnsonCookStrength::update(const PointKinematics& k, PointState& s,
   // Radial return with hardening: solve g(dl) = q - 3 G dl - sigma_y(eps_p + dl) = 0 for dl by
   // bisection-safeguarded Newton on [0, (q - y0) / 3G] (g changes sign there). The rate and
   // thermal factors hold through the return; eps^n and its slope n eps^(n-1) come from one
-  // power. For n <= 1 (every published metal) sigma_y is concave in eps_p, so g is convex and
-  // Newton iterates that start where g > 0 rise monotonically onto the root (the bracket keeps any
-  // other n safe): a point that has flowed starts at the root of
-  // the tangent at dl = 0 (which costs nothing more); one yielding for the first time, where the
-  // slope of eps^n is infinite, at the perfectly plastic bound (q - y0) / 3G, from which the
-  // first step lands below the root.
+  // power. For n <= 1 (every preset) sigma_y is concave in eps_p, so g is convex, and Newton
+  // iterates that start where g > 0 rise monotonically onto the root; the bracket keeps any other
+  // n safe. A point that has flowed starts at the root of the tangent at dl = 0, which costs
+  // nothing more. One yielding for the first time, where the slope of eps^n is infinite, starts
+  // at the perfectly plastic bound (q - y0) / 3G, from which the first step lands below the root.
   const double factor = rf * tf;
   auto yield = [&](double eps, double& slope) {
     if (tableSize > 0 || !(eps > 1e-12)) {
