@@ -509,8 +509,9 @@ bool Solver<Dim>::hexBatch(std::int64_t e0, double time, double dt) {
       g.Vol = A[l], g.Vm = Am[l], g.r = 1;
       g.l = std::cbrt(g.Vol);
       g.le = le[l];
-      V xl[kNodes];
-      for (int k = 0; k < kNodes; ++k) xl[k] = V(x[k][0][l], x[k][1][l], x[k][2][l]);
+      V xl[kNodes];  // the lane's nodes, for the principal-strain criterion only
+      if (materials_[material_[e]].erosion.principalStrain < ErosionCriteria::kNever)
+        for (int k = 0; k < kNodes; ++k) xl[k] = V(x[k][0][l], x[k][1][l], x[k][2][l]);
       Mat3 s;
       bool erodedNow = false;
       const double c = elementStress(e, kin, g, xl, time, dt, s, erodedNow);

@@ -406,6 +406,7 @@ template <int Dim>
 void Solver<Dim>::velocityGradients() {
   volume_.resize(p_.size());
   const auto all = static_cast<std::int64_t>(p_.size());
+  if (options_.correctedForces) correction_.resize(p_.size());
   if (options_.axisymmetric) {
     hoopR_.resize(p_.size());
     const double floor = kHoopRadiusFloor / options_.hFactor;
@@ -415,12 +416,10 @@ void Solver<Dim>::velocityGradients() {
       volume_[i] = p_.m[i] / (p_.rho[i] * hoopR_[i]);  // area in the (r, z) plane
     }
     kappa_.resize(p_.nReal);
-    if (options_.correctedForces) correction_.resize(p_.size());
     gradientLoop<true>();
   } else {
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < all; ++i) volume_[i] = p_.m[i] / p_.rho[i];
-    if (options_.correctedForces) correction_.resize(p_.size());
     gradientLoop<false>();
   }
   // An image's correction is its source's mirrored (a source precedes its images).

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "fem/build.hpp"
 #include "fem/hex8_batch.hpp"
@@ -58,16 +59,17 @@ namespace {
 
 // A copper bar (Johnson-Cook), 3D quarter at 1 mm, 5 x 3 x 13 hexahedra (an odd count, no
 // multiple of the lane count, so batches and single elements meet), 15 us on a stonewall, with
-// the given fem options and erosion at a plastic strain of 0.2 (elements erode, and batches
-// with an eroded element fall back to single elements).
-std::string barDeck(const std::string& fem) {
+// the given fem options and erosion criterion (elements erode, and batches with an eroded
+// element fall back to single elements).
+std::string barDeck(const std::string& fem, const std::string& erosion) {
   return R"(
 problem: hex8-batch
 dimension: 3
 end_time: 15 us
 bodies:
   bar:
-    material: {preset: copper-ofhc-johnson-cook, erosion: {plastic_strain: 0.2}}
+    material: {preset: copper-ofhc-johnson-cook, erosion: )" +
+         erosion + R"(}
     solver: fem
     resolution: 1 mm
     box: {min: [0, 0, 0], max: [5 mm, 3 mm, 13 mm]}
@@ -87,11 +89,16 @@ bool sameBits(const T& a, const T& b) {
 
 }  // namespace
 
-// The whole run, batched and element by element, with each hourglass form: the same nodes,
-// stresses, plastic strains and energies, bit for bit.
+// The whole run, batched and element by element, with each hourglass form and with erosion by
+// plastic strain and by principal strain: the same nodes, stresses, plastic strains and
+// energies, bit for bit.
 TEST(Hex8Batch, BatchedRunEqualsTheElementLoopBitForBit) {
-  for (const char* fem : {"{hourglass: viscous}", "{hourglass: stiffness}"}) {
-    Config cfg = test::deckFromText(barDeck(fem));
+  const std::pair<const char*, const char*> cases[] = {
+      {"{hourglass: viscous}", "{plastic_strain: 0.2}"},
+      {"{hourglass: stiffness}", "{plastic_strain: 0.2}"},
+      {"{hourglass: viscous}", "{principal_strain: 0.15}"}};
+  for (const auto& [fem, erosion] : cases) {
+    Config cfg = test::deckFromText(barDeck(fem, erosion));
     auto run = [&](bool batched) {
       cfg.fem.batched = batched;
       auto s = fem::buildSolver<3>(cfg, {0}, 0);
@@ -121,8 +128,9 @@ TEST(Hex8Batch, BatchedRunEqualsTheElementLoopBitForBit) {
                 !sameBits(a->state(e).e, b->state(e).e);
       eroded += a->eroded(e);
     }
-    std::printf("%s: %zu nodes, %zu elements (%zu eroded), %zu differ; hourglass energy %.17g J\n",
-                fem, a->nodeCount(), a->elementCount(), eroded, differ, a->hourglassEnergy());
+    std::printf(
+        "%s, %s: %zu nodes, %zu elements (%zu eroded), %zu differ; hourglass energy %.17g J\n", fem,
+        erosion, a->nodeCount(), a->elementCount(), eroded, differ, a->hourglassEnergy());
     EXPECT_EQ(differ, 0u);
     EXPECT_GT(eroded, 0u);
     EXPECT_EQ(a->hourglassEnergy(), b->hourglassEnergy());
