@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "fem/solver.hpp"
 
+#include <omp.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
@@ -8,6 +10,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/balance.hpp"
 #include "fem/hex8_batch.hpp"
 #include "geometry/axisymmetric.hpp"
 
@@ -564,20 +567,43 @@ void Solver<Dim>::elementForces(double time, double dt) {
   const auto ne = static_cast<std::int64_t>(hex_.size());
   // 3D: runs of kLanes hexahedra, none eroded, go through the batched kernel (hex8_batch.hpp);
   // the rest one by one. Both give the same results bit for bit.
+  //
+  // Each thread takes one contiguous range of the elements, so that it reads mostly the nodes
+  // that it moved itself in the node loops (also split by count into contiguous ranges). The
+  // ranges are placed by the time their elements took in the last step (balancedSplit): an
+  // element's cost depends on its state (a plastic Johnson-Cook point iterates, an elastic one
+  // does not), and an equal split by count left the bench's block, whose plastic elements lie at
+  // its impact end, at 0.0166 and 0.0095 s per step on its two threads. Each element writes only
+  // its own entries, so the results do not depend on which thread computed them.
   const std::int64_t nb = (ne + kLanes - 1) / kLanes;
-  int newlyEroded = 0;
-#pragma omp parallel for schedule(static) reduction(| : newlyEroded)
-  for (std::int64_t b = 0; b < nb; ++b) {
-    const std::int64_t e0 = b * kLanes, e1 = std::min(ne, e0 + kLanes);
-    bool batch = Dim == 3 && options_.batched && e1 - e0 == kLanes;
-    for (std::int64_t e = e0; e < e1 && batch; ++e) batch = !eroded_[e] && !simplex_[e];
-    if (batch) {
-      newlyEroded |= hexBatch(e0, time, dt);
-      continue;
-    }
-    for (std::int64_t e = e0; e < e1; ++e)
-      if (!eroded_[e]) newlyEroded |= elementForce(e, time, dt);  // an eroded one's stay zero
+  const std::int64_t ng = (nb + kGroup - 1) / kGroup;
+  const int threads = omp_get_max_threads();
+  if (static_cast<int>(split_.size()) != threads + 1 || split_.back() != ng) {
+    groupSeconds_.assign(static_cast<std::size_t>(ng), 1.0);  // equal costs: a split by count
+    split_ = balancedSplit(groupSeconds_, threads);
   }
+  int newlyEroded = 0;
+#pragma omp parallel num_threads(threads) reduction(| : newlyEroded)
+  {
+    // A team smaller than asked for takes the ranges round its threads.
+    for (int r = omp_get_thread_num(); r < threads; r += omp_get_num_threads())
+      for (std::int64_t g = split_[r]; g < split_[r + 1]; ++g) {
+        const auto t0 = Clock::now();
+        for (std::int64_t b = g * kGroup; b < std::min(nb, (g + 1) * kGroup); ++b) {
+          const std::int64_t e0 = b * kLanes, e1 = std::min(ne, e0 + kLanes);
+          bool batch = Dim == 3 && options_.batched && e1 - e0 == kLanes;
+          for (std::int64_t e = e0; e < e1 && batch; ++e) batch = !eroded_[e] && !simplex_[e];
+          if (batch) {
+            newlyEroded |= hexBatch(e0, time, dt);
+            continue;
+          }
+          for (std::int64_t e = e0; e < e1; ++e)
+            if (!eroded_[e]) newlyEroded |= elementForce(e, time, dt);  // an eroded one's stay 0
+        }
+        groupSeconds_[g] = since(t0);
+      }
+  }
+  split_ = balancedSplit(groupSeconds_, threads);
   if (!newlyEroded) return;
   surfaceDirty_ = true;
   // The eroded elements whose forces kick() has not yet cleared: those eroded this step.

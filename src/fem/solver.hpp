@@ -287,6 +287,13 @@ class Solver final : public BodySolver<Dim> {
   // Gather lists: node n's element corners entries_[offsets_[n] .. offsets_[n+1]) as kNodes e + k.
   std::vector<std::int32_t> offsets_, entries_;
 
+  // The element loop's split among threads: thread t takes the groups of kGroup batches
+  // [split_[t], split_[t+1]), placed so that each thread's groups cost the same time in the
+  // last step (groupSeconds_). It decides only which thread computes an element.
+  static constexpr std::int64_t kGroup = 16;
+  std::vector<std::int64_t> split_;
+  std::vector<double> groupSeconds_;
+
   mutable std::vector<double> fieldCache_;
   mutable std::vector<std::int32_t> intCache_;
   struct Times {
