@@ -5,6 +5,7 @@
 // triangle-steps/s (per thread), seconds per step by phase and bytes per triangle; the last lines
 // are one JSON object per thread count.
 //   build/bench_fdem_plate [triangles, default 65000] [element size in mm, default 0.2]
+//                          [--threads 1,2]
 #include <omp.h>
 
 #include <chrono>
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.hpp"
 #include "fdem/build.hpp"
 #include "io/config.hpp"
 
@@ -92,14 +94,18 @@ Result run(const Config& cfg, int threads, int steps) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double triangles = argc > 1 ? std::atof(argv[1]) : 65000;
-  const double size = argc > 2 ? std::atof(argv[2]) : 0.2;
+  const char* usage =
+      "bench_fdem_plate [triangles, default 65000] [element size in mm, default 0.2] "
+      "[--threads 1,2]";
+  const auto args = bench::parseArgs(argc, argv, usage, 2);
+  const double triangles = bench::number(args, 0, 65000, 1, 1e8, "triangles", usage);
+  const double size = bench::number(args, 1, 0.2, 0, 10, "element size in mm", usage);
   // An unstructured mesh of size h holds about 2.3 / h^2 triangles per unit area; the plates
   // are 47.9 mm tall.
   const double width = std::max(2 * size, triangles * size * size / (2.3 * 47.9));
   const Config cfg = plateDeck(width, size);
   std::vector<Result> results;
-  for (int threads : {1, 2}) {
+  for (const int threads : args.threads) {
     const Result r = run(cfg, threads, 200);
     results.push_back(r);
     std::printf(
@@ -109,7 +115,7 @@ int main(int argc, char** argv) {
     for (const auto& [name, s] : r.phases) std::printf("  %s %.5f", name.c_str(), s);
     std::printf(";  %.0f bytes/triangle\n", r.bytesPerTriangle);
   }
-  std::printf("speed-up 2 threads / 1 thread: %.2f\n", results[1].rate / results[0].rate);
+  bench::printSpeedUp(results);
   for (const auto& r : results)
     std::printf(
         "{\"triangles\": %zu, \"joints\": %zu, \"threads\": %d, \"triangle_steps_per_s\": %.6g, "

@@ -7,6 +7,7 @@
 // element-steps/s (per thread), seconds per step by phase and bytes per element; the last lines
 // are one JSON object per thread count.
 //   build/bench_fem_hex [elements, default 100000] [hex8 | tet4 | quad4-axisymmetric]
+//                       [--threads 1,2]
 #include <omp.h>
 
 #include <chrono>
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.hpp"
 #include "fem/build.hpp"
 #include "io/config.hpp"
 
@@ -94,15 +96,17 @@ Result run(const Config& cfg, int threads, int steps) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double elements = argc > 1 ? std::atof(argv[1]) : 100000;
-  const std::string kind = argc > 2 ? argv[2] : "hex8";
-  if (kind != "hex8" && kind != "tet4" && kind != "quad4-axisymmetric") {
-    std::fprintf(stderr, "element kind must be hex8, tet4 or quad4-axisymmetric\n");
-    return 2;
-  }
+  const char* usage =
+      "bench_fem_hex [elements, default 100000] [hex8 | tet4 | quad4-axisymmetric] "
+      "[--threads 1,2]";
+  const auto args = bench::parseArgs(argc, argv, usage, 2);
+  const double elements = bench::number(args, 0, 100000, 8, 1e8, "elements", usage);
+  const std::string kind = args.positional.size() > 1 ? args.positional[1] : "hex8";
+  if (kind != "hex8" && kind != "tet4" && kind != "quad4-axisymmetric")
+    bench::usageError(usage, "element kind must be hex8, tet4 or quad4-axisymmetric");
   const Config cfg = blockDeck(elements, kind);
   std::vector<Result> results;
-  for (int threads : {1, 2}) {
+  for (const int threads : args.threads) {
     const Result r = cfg.dimension == 3 ? run<3>(cfg, threads, 100) : run<2>(cfg, threads, 100);
     results.push_back(r);
     std::printf("%zu %s elements, %d thread(s): %.3g element-steps/s (%.3g per thread)\n",
@@ -111,7 +115,7 @@ int main(int argc, char** argv) {
     for (const auto& [name, s] : r.phases) std::printf("  %s %.5f", name.c_str(), s);
     std::printf(";  %.0f bytes/element\n", r.bytesPerElement);
   }
-  std::printf("speed-up 2 threads / 1 thread: %.2f\n", results[1].rate / results[0].rate);
+  bench::printSpeedUp(results);
   for (const auto& r : results)
     std::printf(
         "{\"element\": \"%s\", \"elements\": %zu, \"threads\": %d, \"element_steps_per_s\": "

@@ -4,15 +4,18 @@
 // Prints particle-steps/s, seconds per step by phase and bytes per particle; the last lines are
 // one JSON object per thread count. `total-lagrangian` runs that formulation (the wall is then a
 // stonewall: a fixed plane is not built for it).
-//   build/bench_sph_cube [particles per edge] [updated-lagrangian | total-lagrangian]
+//   build/bench_sph_cube [particles per edge, default 47] [updated-lagrangian | total-lagrangian]
+//                        [--threads 1,2]
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "bench_args.hpp"
 #include "io/config.hpp"
 #include "sim/setup.hpp"
 
@@ -77,15 +80,21 @@ Result run(const Config& cfg, int threads, int steps) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int edge = argc > 1 ? std::atoi(argv[1]) : 47;
-  const std::string formulation = argc > 2 ? argv[2] : "updated-lagrangian";
-  if (formulation != "updated-lagrangian" && formulation != "total-lagrangian") {
-    std::fprintf(stderr, "formulation must be updated-lagrangian or total-lagrangian\n");
-    return 2;
-  }
+  const char* usage =
+      "bench_sph_cube [particles per edge, default 47] [updated-lagrangian | total-lagrangian] "
+      "[--threads 1,2]";
+  const auto args = bench::parseArgs(argc, argv, usage, 2);
+  const double edgeArg = bench::number(args, 0, 47, 1, 1000, "particles per edge", usage);
+  if (edgeArg != std::floor(edgeArg))
+    bench::usageError(usage, "particles per edge must be a whole number");
+  const int edge = static_cast<int>(edgeArg);
+  const std::string formulation =
+      args.positional.size() > 1 ? args.positional[1] : "updated-lagrangian";
+  if (formulation != "updated-lagrangian" && formulation != "total-lagrangian")
+    bench::usageError(usage, "formulation must be updated-lagrangian or total-lagrangian");
   const Config cfg = cubeDeck(edge, formulation == "total-lagrangian");
   std::vector<Result> results;
-  for (int threads : {1, 2}) {
+  for (const int threads : args.threads) {
     const Result r = run(cfg, threads, 50);
     results.push_back(r);
     std::printf(
@@ -96,7 +105,7 @@ int main(int argc, char** argv) {
         "bytes/particle\n",
         r.neighbours, r.forces, r.material, r.integration, r.bytesPerParticle);
   }
-  std::printf("speed-up 2 threads / 1 thread: %.2f\n", results[1].rate / results[0].rate);
+  bench::printSpeedUp(results);
   for (const auto& r : results)
     std::printf(
         "{\"formulation\": \"%s\", \"particles\": %zu, \"threads\": %d, "
