@@ -7,32 +7,39 @@ FIELD is a point-data array name (default: the first one). 2D frames and, withou
 frames are projected on the x-y plane. --slice y=0 keeps the particles of a 3D frame within one
 mean particle spacing of the plane y = 0 mm and plots them on the two other axes.
 """
-import re
 import sys
 
+import meshio
 import numpy as np
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-TYPES = {"Float32": np.float32, "Float64": np.float64, "Int64": np.int64, "UInt8": np.uint8}
+# VTK's numbers for the cell types that shatter writes, by meshio's names.
+VTK_TYPES = {"vertex": 1, "line": 3, "triangle": 5, "quad": 9, "tetra": 10, "hexahedron": 12}
 
 
 def read_vtu(path):
-    raw = open(path, "rb").read()
-    start = raw.index(b"<AppendedData")
-    base = raw.index(b"_", start) + 1
-    header = raw[:start].decode()
-    arrays = {}
-    for m in re.finditer(r'<DataArray type="(\w+)" Name="([^"]+)" NumberOfComponents="(\d+)"'
-                         r' format="appended" offset="(\d+)"', header):
-        kind, name, comps, off = m.group(1), m.group(2), int(m.group(3)), int(m.group(4))
-        pos = base + off
-        nbytes = int(np.frombuffer(raw[pos:pos + 8], dtype=np.uint64)[0])
-        data = np.frombuffer(raw[pos + 8:pos + 8 + nbytes], dtype=TYPES[kind])
-        arrays[name] = data.reshape(-1, comps) if comps > 1 else data
-    return arrays
+    """The arrays of a .vtu frame written by shatter, read with meshio: "Points" (N x 3), the
+    cells as VTK lays them out ("connectivity", "offsets", "types", in the file's order) and
+    every point- or cell-data array by its name (cell data in the cells' order)."""
+    mesh = meshio.read(path)
+    arrays = {"Points": mesh.points}
+    if mesh.cells:
+        for block in mesh.cells:
+            if block.type not in VTK_TYPES:
+                raise ValueError(f"{path}: cells of type {block.type} are not shatter's")
+        sizes = np.concatenate([np.full(len(b.data), b.data.shape[1]) for b in mesh.cells])
+        arrays["connectivity"] = np.concatenate([b.data.ravel() for b in mesh.cells])
+        arrays["offsets"] = np.cumsum(sizes)
+        arrays["types"] = np.concatenate(
+            [np.full(len(b.data), VTK_TYPES[b.type], dtype=np.uint8) for b in mesh.cells])
+    arrays.update(mesh.point_data)
+    for name, blocks in mesh.cell_data.items():
+        arrays[name] = np.concatenate(blocks)
+    # a one-component array as a vector, as the file lays it out
+    return {k: v[:, 0] if v.ndim == 2 and v.shape[1] == 1 else v for k, v in arrays.items()}
 
 
 def main(argv):

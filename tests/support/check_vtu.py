@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: Apache-2.0
-"""Reads a .vtu written by shatter with the plot scripts' reader and compares every array named
-in a JSON file of expected values (flat lists) exactly, after the writer's cast to Float32.
+"""Reads a .vtu written by shatter with the plot scripts' reader (meshio) and compares every array
+named in a JSON file of expected values (flat lists) exactly, after the writer's cast to Float32.
 
 usage: check_vtu.py FRAME.vtu EXPECTED.json     (exit 0: all equal; 1: a difference, printed)
 """
