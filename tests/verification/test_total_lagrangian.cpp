@@ -275,32 +275,58 @@ TEST(TotalLagrangian, AxisymmetricTaylorBarAgreesWithFemWithinThreePercent) {
 
 namespace {
 
+// A Taylor bar's length and foot diameter read from its particles (test::taylorShape) at the
+// start and at the end of its run.
+struct TaylorReadings {
+  std::pair<double, double> start, end;
+};
+
 template <int Dim>
-std::pair<double, double> totalLagrangianTaylor(const char* example, double dx) {
+TaylorReadings totalLagrangianTaylor(const char* example, double dx) {
   Config cfg = readDeck(std::string(SHATTER_SOURCE_DIR) + "/examples/" + example);
   cfg.bodies[0].resolution = dx;
   auto solver = buildSolver<Dim>(cfg);
   solver.initialise();
+  TaylorReadings r;
+  r.start = test::taylorShape(solver.particles(), dx);
   test::advanceTo(solver, cfg.endTime);
-  return test::taylorShape(solver.particles(), dx);
+  r.end = test::taylorShape(solver.particles(), dx);
+  return r;
 }
 
 }  // namespace
 
 // The house issue's axisymmetric check: the axisymmetric copper Taylor bar against the 3D
-// quarter model at the same spacing, both total-Lagrangian, within 3 %. At 0.635 mm (asserted
-// here, 12 s): length +0.65 %, foot -2.8 %; at 0.5 mm +0.35 %, -3.9 %; at 0.4 mm +0.3 %, -2.7 %
-// (README). The foot is read from particle centres, to about dx / 2 (3-4 % of it).
+// quarter model at the same spacing, both total-Lagrangian, within 3 %.
+//
+// The foot is compared as the ratio of final to initial diameter, D/D0, each read from the
+// particle centres in the same way (test::taylorShape). The reading of the undeformed 7.6 mm bar
+// depends on the lattice: the radial columns of the axisymmetric model read 7.60-7.63 mm, but
+// the square lattice of the 3D quarter puts its outermost centres nearer the surface and reads
+// 7.86 / 8.01 / 7.94 mm at 0.635 / 0.5 / 0.4 mm, 3.4-5.4 % wide, more than the tolerance. Its
+// final diameters carry the same offset: raw, the feet differ by -2.7 / -3.9 / -2.7 %; as D/D0
+// by +0.5 / +0.9 / +1.4 %, and with the initial offset subtracted instead of divided out by
+// -0.7 / -1.0 / -0.3 %. Lengths, whose lattice rows fit the bar's ends in both models, are
+// compared directly: +0.6 / +0.4 / +0.3 %. Asserted at 0.635 and 0.5 mm (33 s on 2 cores).
 TEST(TotalLagrangian, AxisymmetricTaylorBarAgreesWithTheQuarterModel) {
-  const double dx = 0.635e-3;
-  const auto [La, Da] =
-      totalLagrangianTaylor<2>("taylor-bar-copper-axisymmetric-total-lagrangian.yaml", dx);
-  const auto [Lq, Dq] =
-      totalLagrangianTaylor<3>("taylor-bar-copper-3d-quarter-total-lagrangian.yaml", dx);
-  std::printf(
-      "total-Lagrangian Taylor bar at 0.635 mm: axisymmetric L = %.3f mm, foot %.3f mm; 3D "
-      "quarter L = %.3f mm, foot %.3f mm: %+.2f %%, %+.2f %%\n",
-      1e3 * La, 1e3 * Da, 1e3 * Lq, 1e3 * Dq, 100 * (La / Lq - 1), 100 * (Da / Dq - 1));
-  EXPECT_NEAR(La / Lq, 1.0, 0.03);
-  EXPECT_NEAR(Da / Dq, 1.0, 0.03);
+  for (const double dx : {0.635e-3, 0.5e-3}) {
+    const auto a =
+        totalLagrangianTaylor<2>("taylor-bar-copper-axisymmetric-total-lagrangian.yaml", dx);
+    const auto q =
+        totalLagrangianTaylor<3>("taylor-bar-copper-3d-quarter-total-lagrangian.yaml", dx);
+    const double La = a.end.first, Lq = q.end.first;
+    const double growthA = a.end.second / a.start.second, growthQ = q.end.second / q.start.second;
+    std::printf(
+        "total-Lagrangian Taylor bar at %.3f mm: axisymmetric L = %.3f mm, foot %.3f mm (D0 read "
+        "%.3f mm); 3D quarter L = %.3f mm, foot %.3f mm (D0 read %.3f mm): L %+.2f %%, D/D0 "
+        "%+.2f %% (raw foot %+.2f %%)\n",
+        1e3 * dx, 1e3 * La, 1e3 * a.end.second, 1e3 * a.start.second, 1e3 * Lq, 1e3 * q.end.second,
+        1e3 * q.start.second, 100 * (La / Lq - 1), 100 * (growthA / growthQ - 1),
+        100 * (a.end.second / q.end.second - 1));
+    EXPECT_NEAR(La / Lq, 1.0, 0.03) << "at " << dx << " m";
+    EXPECT_NEAR(growthA / growthQ, 1.0, 0.03) << "at " << dx << " m";
+    // Both models start from the same bar: lengths equal, diameters within the lattice offset.
+    EXPECT_NEAR(a.start.first / q.start.first, 1.0, 1e-9);
+    EXPECT_NEAR(a.start.second, 7.6e-3, 0.05 * dx);
+  }
 }
