@@ -276,15 +276,19 @@ std::string taylorDeck(const std::string& file, const std::string& resolution) {
 
 // The comparison behind the regression below: the axisymmetric example and the 3D quarter model
 // (examples/taylor-bar-copper-3d-quarter.yaml) at the same 0.5 mm spacing, against the issue's
-// 3 % target. Disabled: the 3D run takes a minute or two, and the target is not met yet (at
-// 80 us, both on a stonewall with Balsara's limiter: length +2.8 %, foot diameter -18.5 %; with
-// the plain viscosity +10.2 % and -24.7 %). Run it with
+// 3 % target, updated-Lagrangian. Lengths are compared directly and feet as D/D0, each model
+// against its own reading of the undeformed bar (TotalLagrangian.AxisymmetricTaylorBar*, where
+// the total-Lagrangian pair meets the target). Disabled: the 3D run takes a minute or two, and
+// the target is not met (at 80 us, both on a stonewall with Balsara's limiter: length +2.8 %,
+// D/D0 -14.4 %, raw foot -18.5 %). It is the 3D updated-Lagrangian foot that stands apart: 15.57
+// mm, against 13.65 mm for the FEM bars, axisymmetric and 3D alike (README). Run it with
 //   shatter_tests --gtest_also_run_disabled_tests --gtest_filter='*TaylorBarAgainst3dQuarter*'
 TEST(Axisymmetric, DISABLED_TaylorBarAgainst3dQuarterModel) {
   const double dx = 0.5e-3;
   auto axi = buildSolver<2>(
       test::deckFromText(taylorDeck("taylor-bar-copper-axisymmetric.yaml", "0.5 mm")));
   axi.initialise();
+  const double Da0 = test::taylorShape(axi.particles(), dx).second;
   auto t0 = std::chrono::steady_clock::now();
   test::advanceTo(axi, 80e-6);
   const double axiSeconds =
@@ -292,6 +296,7 @@ TEST(Axisymmetric, DISABLED_TaylorBarAgainst3dQuarterModel) {
   auto quarter =
       buildSolver<3>(test::deckFromText(taylorDeck("taylor-bar-copper-3d-quarter.yaml", "0.5 mm")));
   quarter.initialise();
+  const double Dq0 = test::taylorShape(quarter.particles(), dx).second;
   t0 = std::chrono::steady_clock::now();
   test::advanceTo(quarter, 80e-6);
   const double quarterSeconds =
@@ -300,12 +305,13 @@ TEST(Axisymmetric, DISABLED_TaylorBarAgainst3dQuarterModel) {
   const auto [Lq, Dq] = test::taylorShape(quarter.particles(), dx);
   std::printf(
       "Taylor bar at 0.5 mm, 80 us: axisymmetric L = %.3f mm, D = %.3f mm (%zu particles, %.1f s); "
-      "3D quarter L = %.3f mm, D = %.3f mm (%zu particles, %.1f s); differences %+.2f %%, %+.2f "
-      "%%\n",
+      "3D quarter L = %.3f mm, D = %.3f mm (%zu particles, %.1f s); differences: L %+.2f %%, "
+      "D/D0 %+.2f %% (raw foot %+.2f %%)\n",
       La * 1e3, Da * 1e3, axi.particles().nReal, axiSeconds, Lq * 1e3, Dq * 1e3,
-      quarter.particles().nReal, quarterSeconds, 100 * (La / Lq - 1), 100 * (Da / Dq - 1));
+      quarter.particles().nReal, quarterSeconds, 100 * (La / Lq - 1),
+      100 * ((Da / Da0) / (Dq / Dq0) - 1), 100 * (Da / Dq - 1));
   EXPECT_NEAR(La / Lq, 1.0, 0.03);
-  EXPECT_NEAR(Da / Dq, 1.0, 0.03);
+  EXPECT_NEAR((Da / Da0) / (Dq / Dq0), 1.0, 0.03);
 }
 
 // The axisymmetric Taylor bar at 0.5 mm (about 10 s on 1 core) runs stably and shortens by plastic
