@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "fem/build.hpp"
 
+#include <cmath>
 #include <type_traits>
 #include <utility>
 
@@ -94,6 +95,19 @@ FeMesh<Dim> meshBody(const Config& cfg, const BodyConfig& b) {
     clipMesh<Dim>(mesh, bc.axis, bc.position, side, b.resolution, what, bc.where);
   }
   checkMesh<Dim>(mesh, what, b.where);
+  // Gmsh's meshes (generated or read) in an order of locality; the structured generators'
+  // lattices have it already. After the check, so that its element numbers are the file's order.
+  if (b.mesh.kind == fdem::MeshKind::File || b.mesh.kind == fdem::MeshKind::Unstructured) {
+    double cell = b.resolution;
+    if (b.mesh.kind == fdem::MeshKind::File) {  // the mean element size, from the bounding box
+      Vec<Dim> lo = mesh.nodes.front(), hi = lo;
+      for (const auto& x : mesh.nodes) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+      const double extent = (hi - lo).prod();
+      cell = extent > 0 ? std::pow(extent / static_cast<double>(mesh.size()), 1.0 / Dim)
+                        : (hi - lo).maxCoeff();
+    }
+    if (cell > 0) localityOrder<Dim>(mesh, cell);
+  }
   return mesh;
 }
 
