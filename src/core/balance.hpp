@@ -8,8 +8,8 @@ namespace shatter {
 
 // Splits items 0 .. cost.size() into `parts` contiguous ranges: range t is [s[t], s[t+1]), with
 // s[0] = 0 and s[parts] = cost.size(). Range t starts at the first item before which the costs
-// sum to at least t / parts of the total, so that each range's cost differs from the mean by less
-// than its largest item. Costs are non-negative; if they are all zero, the split is by count.
+// sum to at least t / parts of the total, so that each range's cost differs from the mean by no
+// more than its largest item. Costs are non-negative; if they are all zero, the split is by count.
 inline std::vector<std::int64_t> balancedSplit(const std::vector<double>& cost, int parts) {
   const auto n = static_cast<std::int64_t>(cost.size());
   double total = 0;
