@@ -10,8 +10,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "geometry/locality.hpp"
 #include "io/gmsh_session.hpp"
-#include "sph/neighbours.hpp"
 
 namespace shatter::fdem {
 
@@ -182,29 +182,7 @@ void checkMesh(TriMesh& mesh, bool keepOrientation, const std::string& what,
 }
 
 void localityOrder(TriMesh& mesh, double cell) {
-  std::vector<Vec2> centre(mesh.triangles.size());
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const auto& tri = mesh.triangles[t];
-    centre[t] = (mesh.nodes[tri[0]] + mesh.nodes[tri[1]] + mesh.nodes[tri[2]]) / 3.0;
-  }
-  const auto order = sph::CellList<2>::mortonOrder(centre, centre.size(), cell);
-  std::vector<int> renumber(mesh.nodes.size(), -1);
-  TriMesh sorted;
-  sorted.nodes.reserve(mesh.nodes.size());
-  sorted.triangles.reserve(mesh.triangles.size());
-  for (const std::uint32_t t : order) {
-    std::array<int, 3> tri;
-    for (int k = 0; k < 3; ++k) {
-      const int old = mesh.triangles[t][k];
-      if (renumber[old] < 0) {
-        renumber[old] = static_cast<int>(sorted.nodes.size());
-        sorted.nodes.push_back(mesh.nodes[old]);
-      }
-      tri[k] = renumber[old];
-    }
-    sorted.triangles.push_back(tri);
-  }
-  mesh = std::move(sorted);
+  shatter::localityOrder<2>(mesh.nodes, cell, mesh.triangles);
 }
 
 }  // namespace shatter::fdem

@@ -10,7 +10,7 @@
 
 #include "fem/element.hpp"
 #include "fem/hex8.hpp"
-#include "sph/neighbours.hpp"
+#include "geometry/locality.hpp"
 
 namespace shatter::fem {
 
@@ -288,36 +288,7 @@ void checkMesh(const FeMesh<Dim>& mesh, const std::string& what, const SourceLoc
 
 template <int Dim>
 void localityOrder(FeMesh<Dim>& mesh, double cell) {
-  std::vector<int> renumber(mesh.nodes.size(), -1);
-  std::vector<Vec<Dim>> nodes;
-  nodes.reserve(mesh.nodes.size());
-  auto reorder = [&](auto& list) {
-    std::vector<Vec<Dim>> centre(list.size(), Vec<Dim>::Zero());
-    for (std::size_t e = 0; e < list.size(); ++e) {
-      for (const int a : list[e]) centre[e] += mesh.nodes[a];
-      centre[e] /= static_cast<double>(list[e].size());
-    }
-    const auto order = sph::CellList<Dim>::mortonOrder(centre, centre.size(), cell);
-    std::decay_t<decltype(list)> sorted;
-    sorted.reserve(list.size());
-    for (const std::uint32_t e : order) {
-      auto el = list[e];
-      for (int& a : el) {
-        if (renumber[a] < 0) {
-          renumber[a] = static_cast<int>(nodes.size());
-          nodes.push_back(mesh.nodes[a]);
-        }
-        a = renumber[a];
-      }
-      sorted.push_back(el);
-    }
-    list = std::move(sorted);
-  };
-  reorder(mesh.elements);
-  reorder(mesh.simplices);
-  for (std::size_t a = 0; a < mesh.nodes.size(); ++a)
-    if (renumber[a] < 0) nodes.push_back(mesh.nodes[a]);
-  mesh.nodes = std::move(nodes);
+  shatter::localityOrder<Dim>(mesh.nodes, cell, mesh.elements, mesh.simplices);
 }
 
 template void localityOrder<2>(QuadMesh&, double);
