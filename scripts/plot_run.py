@@ -13,7 +13,8 @@ drawn over the triangles at three times, the last frame's among them. A run with
 fragment tables (RUN_DIR/fragments/) gets RUN_DIR/plots/fragments_BODY.png for each body
 with fitted fragments (the last frame's cumulative number N(>m) on log axes with the
 maximum-likelihood fits of summary.json) and RUN_DIR/plots/fragment_spray.png (the speed
-of each fragment against the polar angle of its velocity, from the last axis).
+of each fragment against the polar angle of its velocity, from the last axis) and
+RUN_DIR/plots/fragment_snapshot.png (the last frame coloured by fragment).
 """
 import csv
 import json
@@ -378,6 +379,66 @@ def plot_fragments(run_dir, out_dir, summary):
     return written
 
 
+def plot_fragment_snapshot(run_dir, out_dir, summary):
+    """The last frame coloured by fragment id (the frames' `fragment` cell field): 2D cells as
+    polygons, particles as dots; in 3D the cells' centres seen along the axis of least extent
+    (a tube seen along its axis). Debris and eroded cells grey. None without such a frame."""
+    if not summary.get("fragments"):
+        return None
+    frames = frames_of(run_dir)
+    if not frames:
+        return None
+    from plot_frame import read_vtu  # meshio, only for runs with frames
+    t, path = frames[-1]
+    try:
+        a = read_vtu(path)
+    except Exception:  # a frame that meshio cannot read is left out, not fatal
+        return None
+    if "fragment" not in a or "types" not in a:
+        return None
+    pts, conn, off, types = a["Points"] * 1e3, a["connectivity"], a["offsets"], a["types"]
+    start = np.concatenate([[0], off[:-1]])
+    frag = np.asarray(a["fragment"], dtype=float)
+    live = np.ones(len(types), dtype=bool) if "eroded" not in a else np.asarray(a["eroded"]) == 0
+    cells = [conn[s:e] for s, e in zip(start, off)]
+    flat = np.ptp(pts[:, 2]) == 0
+    from matplotlib import colormaps
+    from matplotlib.collections import PolyCollection
+    cmap = colormaps["tab20"]
+    colour = lambda f: (0.75, 0.75, 0.75, 1.0) if f < 0 else cmap(int(f) % 20)  # noqa: E731
+    fig, ax = plt.subplots(figsize=(6.4, 6.0))
+    if flat:
+        polys = [pts[c][:, :2] for c, k, ok in zip(cells, types, live) if k != 1 and ok]
+        cols = [colour(f) for f, k, ok in zip(frag, types, live) if k != 1 and ok]
+        ax.add_collection(PolyCollection(polys, facecolors=cols, edgecolors="none"))
+        dots = np.array([pts[c[0], :2] for c, k in zip(cells, types) if k == 1]).reshape(-1, 2)
+        dcol = [colour(f) for f, k in zip(frag, types) if k == 1]
+        if len(dots):
+            ax.scatter(dots[:, 0], dots[:, 1], s=1.0, c=dcol, linewidths=0)
+        u, w = 0, 1
+    else:
+        centre = np.array([pts[c].mean(axis=0) for c in cells])
+        keep = live & (np.asarray(types) != 1)
+        if not np.any(keep):
+            keep = live
+        depth = int(np.argmin(np.ptp(centre[keep], axis=0)))
+        u, w = [d for d in range(3) if d != depth]
+        order = np.argsort(centre[keep][:, depth])
+        ax.scatter(centre[keep][order, u], centre[keep][order, w], s=2.0,
+                   c=[colour(f) for f in frag[keep][order]], linewidths=0)
+    ax.autoscale()
+    ax.set_aspect("equal")
+    ax.set_xlabel("%s (mm)" % "xyz"[u])
+    ax.set_ylabel("%s (mm)" % "xyz"[w])
+    ax.set_title(title("fragments at %.3g µs (colour: fragment id; grey: debris)" % (t * 1e6),
+                       summary), fontsize=10)
+    fig.tight_layout()
+    out = os.path.join(out_dir, "fragment_snapshot.png")
+    fig.savefig(out, dpi=DPI)
+    plt.close(fig)
+    return out
+
+
 def main(argv):
     if len(argv) != 2:
         print("usage: plot_run.py RUN_DIR", file=sys.stderr)
@@ -403,6 +464,7 @@ def main(argv):
         written.extend(plot_history(history, out_dir, summary))
     written.append(plot_cracks(run_dir, out_dir, summary))
     written.extend(plot_fragments(run_dir, out_dir, summary))
+    written.append(plot_fragment_snapshot(run_dir, out_dir, summary))
     written = [w for w in written if w]
     for w in written:
         print(w)

@@ -286,9 +286,9 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
       const double penetration = h.r - h.d;
       if (penetration <= 0) continue;
       V force = h.k * penetration * h.normal;
-      if (options_.friction > 0) {
-        // Coulomb friction against the particle's sliding over the facet (relative to the
-        // facet's velocity at the contact point).
+      if (options_.friction > 0 || options_.damping > 0) {
+        // Normal damping and Coulomb friction against the particle's sliding over the facet
+        // (relative to the facet's velocity at the contact point).
         const PointView<Dim>& q = nodes[f.solver];
         V rel = p.velocity(i);
         double compliance = 1 / p.m(i);
@@ -296,10 +296,19 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
           rel -= h.weight[j] * q.velocity(f.node[j]);
           compliance += h.weight[j] * h.weight[j] / q.m(f.node[j]);
         }
-        const FrictionForce<Dim> friction = coulombFriction<Dim>(
-            rel, h.normal, options_.friction * h.k * penetration, dt, compliance);
-        force += friction.force;
-        frictionWork_ += friction.power * dt;  // dissipated over the step
+        double limit = options_.friction * h.k * penetration;
+        if (options_.damping > 0) {
+          const NormalDamping n = dampedNormal(h.k * penetration, -rel.dot(h.normal), h.k,
+                                               compliance, options_.damping);
+          force = n.force * h.normal, limit = options_.friction * n.force;
+          frictionWork_ += n.power * dt;  // dissipated over the step
+        }
+        if (options_.friction > 0) {
+          const FrictionForce<Dim> friction =
+              coulombFriction<Dim>(rel, h.normal, limit, dt, compliance);
+          force += friction.force;
+          frictionWork_ += friction.power * dt;
+        }
       }
       for (int d = 0; d < Dim; ++d) motion.a[Dim * i + d] += force[d] / p.m(i);
       for (int j = 0; j < Dim; ++j) nodeForce_[f.solver][f.node[j]] -= h.weight[j] * force;
@@ -344,7 +353,7 @@ void ParticleSurfaceContact<Dim>::apply(const std::vector<BodySolver<Dim>*>& sol
 template <int Dim>
 double ParticleSurfaceContact<Dim>::stableStep() const {
   if (!(maxRow_ > 0)) return std::numeric_limits<double>::infinity();
-  return options_.cfl * 2 / std::sqrt(maxRow_);
+  return options_.cfl * dampedStepFactor(options_.damping) * 2 / std::sqrt(maxRow_);
 }
 
 template <int Dim>

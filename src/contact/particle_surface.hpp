@@ -69,6 +69,7 @@ class ParticleSurfaceContact final : public ContactStage<Dim> {
   struct Options {
     double penalty = 1;         // k as a multiple of E s (3D)
     double friction = 0;        // Coulomb coefficient
+    double damping = 0;         // of critical, on the normal (solver/friction.hpp)
     double cfl = 0.9;           // of the springs' step
     bool axisymmetric = false;  // 2D: per radian, (r, z) = (x, y)
   };
@@ -149,7 +150,7 @@ class ParticleSurfaceContact final : public ContactStage<Dim> {
   std::vector<std::vector<double>> nodeRow_;      // per surface solver, per point: N/m
   double maxRow_ = 0;                             // the largest row sum over mass, 1/s^2
   double potential_ = 0;                          // the springs' energy, J
-  double frictionWork_ = 0;                       // dissipated by friction since the start, J
+  double frictionWork_ = 0;  // dissipated by friction and damping since the start, J
   std::size_t contacts_ = 0;
   double seconds_ = 0;                 // spent in apply()
   Vec<Dim> force_ = Vec<Dim>::Zero();  // the particles' push on the surfaces, N (per m, per rad)

@@ -55,8 +55,8 @@ double Solver::youngModulus(int material) const {
   return K > 0 || G > 0 ? 9 * K * G / (3 * K + G) : 0.0;
 }
 
-void Solver::addBody(const TriMesh& mesh, int body, int material, const Vec2& velocity, double e0,
-                     double size) {
+void Solver::addBody(const TriMesh& mesh, int body, int material, const VelocityField<2>& velocity,
+                     double e0, double size) {
   const Material& mat = materials_[material];
   const bool jointed = mat.joints.has_value();
   const double E = youngModulus(material);
@@ -75,7 +75,7 @@ void Solver::addBody(const TriMesh& mesh, int body, int material, const Vec2& ve
   const std::size_t firstNode = x_.size();
   std::vector<int> shared(mesh.nodes.size(), -1);
   auto newNode = [&](const Vec2& x) {
-    x_.push_back(x), v_.push_back(velocity), a_.push_back(Vec2::Zero());
+    x_.push_back(x), v_.push_back(velocity.at(x)), a_.push_back(Vec2::Zero());
     m_.push_back(0.0), nodeSize_.push_back(size), nodeBody_.push_back(body);
     constraint_.push_back(0), held_.push_back(Vec2::Zero());
     vertex_.push_back(-1);

@@ -34,6 +34,7 @@
 
 #include "fdem/options.hpp"
 #include "geometry/cell_key.hpp"
+#include "geometry/velocity_field.hpp"
 #include "material/cohesive.hpp"
 #include "material/material.hpp"
 #include "mesh/triangles.hpp"
@@ -47,9 +48,10 @@ class Solver final : public NodalSolver<2> {
          std::vector<std::string> bodyNames);
 
   // Adds body `body` (index into the deck's bodies) meshed by `mesh`, of element size `size` (m),
-  // moving at `velocity` with specific internal energy `e0`. Joints when the material has them.
-  void addBody(const TriMesh& mesh, int body, int material, const Vec2& velocity, double e0,
-               double size);
+  // its nodes moving at `velocity` (at each node's position) with specific internal energy `e0`.
+  // Joints when the material has them.
+  void addBody(const TriMesh& mesh, int body, int material, const VelocityField<2>& velocity,
+               double e0, double size);
   // Ties two bodies along their coincident faces (nodes within 1e-6 of the element size); throws
   // InputError when they share no face.
   void tie(int bodyA, int bodyB, const SourceLocation& where);

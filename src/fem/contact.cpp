@@ -298,18 +298,24 @@ void Solver<Dim>::contactForces(double dt) {
     const auto& t = surfaceTri_[c.tri];
     const double k = contactStiffness_[c.node] * contactSoftening_[nodeBody_[c.node]];
     V f = k * c.depth * c.normal;
-    // Coulomb friction against the node's sliding over the face (the relative velocity at the
-    // projection).
-    if (options_.contactFriction > 0) {
+    // Normal damping and Coulomb friction against the node's sliding over the face (the
+    // relative velocity at the projection).
+    if (options_.contactFriction > 0 || options_.contactDamping > 0) {
       V rel = v_[c.node];
       double compliance = 1 / m_[c.node];
       for (int j = 0; j < kT; ++j) {
         rel -= c.weight[j] * v_[t[j]];
         compliance += c.weight[j] * c.weight[j] / m_[t[j]];
       }
-      f += coulombFriction<Dim>(rel, c.normal, options_.contactFriction * k * c.depth, dt,
-                                compliance)
-               .force;
+      double limit = options_.contactFriction * k * c.depth;
+      if (options_.contactDamping > 0) {
+        const double normal =
+            dampedNormal(k * c.depth, -rel.dot(c.normal), k, compliance, options_.contactDamping)
+                .force;
+        f = normal * c.normal, limit = options_.contactFriction * normal;
+      }
+      if (options_.contactFriction > 0)
+        f += coulombFriction<Dim>(rel, c.normal, limit, dt, compliance).force;
     }
     fContact_[c.node] += f;
     contactRow_[c.node] += 2 * k;

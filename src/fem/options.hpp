@@ -25,6 +25,7 @@ struct Options {
   double contactPenalty = 1.0;
   // Coulomb friction coefficient between bodies (fem/solver.hpp).
   double contactFriction = 0.0;
+  double contactDamping = 0.0;  // of critical, on each contact's normal (solver/friction.hpp)
   // Self-contact: a body's surface nodes against its own surface faces, except the faces a node
   // belongs to (fem/contact.cpp). Eroding: in the bodies whose materials erode, between what
   // erosion exposed (a node or a face not on the surface before) and the rest of the surface.

@@ -14,6 +14,7 @@
 #include "fem/hex8_batch.hpp"
 #include "geometry/axisymmetric.hpp"
 #include "material/initial_state.hpp"
+#include "solver/friction.hpp"
 
 namespace shatter::fem {
 
@@ -31,13 +32,13 @@ Solver<Dim>::Solver(const Options& options, std::vector<Material> materials,
 }
 
 template <int Dim>
-void Solver<Dim>::addBody(const FeMesh<Dim>& mesh, int body, int material, const V& velocity,
-                          double e0, double size) {
+void Solver<Dim>::addBody(const FeMesh<Dim>& mesh, int body, int material,
+                          const VelocityField<Dim>& velocity, double e0, double size) {
   const Material& mat = materials_[material];
   const int first = static_cast<int>(x_.size());
   std::size_t inBody = 0;  // the element's index within its body: its flaw key
   for (const auto& p : mesh.nodes) {
-    x_.push_back(p), v_.push_back(velocity), a_.push_back(V::Zero());
+    x_.push_back(p), v_.push_back(velocity.at(p)), a_.push_back(V::Zero());
     m_.push_back(0.0), nodeSize_.push_back(size), nodeBody_.push_back(body);
     constraint_.push_back(0);
   }
@@ -364,6 +365,8 @@ double Solver<Dim>::stableStep() const {
       const double w = 2 / dtElement_[e];
       dt = std::min(dt, 2 / std::sqrt(w * w + spring));
     }
+    // Damped contact springs step less far (exactly 1 without damping).
+    if (contactActive_) dt *= dampedStepFactor(options_.contactDamping);
   }
   return options_.cfl * dt;
 }
@@ -407,6 +410,7 @@ StepLimit Solver<Dim>::stepLimit() const {
       cause = spring > w * w ? what : "element wave speed (with its nodes' springs)";
     }
   }
+  if (springs && contactActive_) dt *= dampedStepFactor(options_.contactDamping);
   StepLimit l;
   l.dt = options_.cfl * dt;
   if (hex_.empty() || !std::isfinite(dt)) return l;

@@ -99,6 +99,7 @@
 #include "fem/hex8_batch.hpp"
 #include "fem/options.hpp"
 #include "geometry/cell_key.hpp"
+#include "geometry/velocity_field.hpp"
 #include "material/material.hpp"
 #include "mesh/fe_mesh.hpp"
 #include "solver/nodal_solver.hpp"
@@ -120,10 +121,11 @@ class Solver final : public NodalSolver<Dim> {
   Solver(const Options& options, std::vector<Material> materials,
          std::vector<std::string> bodyNames);
 
-  // Adds body `body` meshed by `mesh`, of element size `size` (m), moving at `velocity` with
+  // Adds body `body` meshed by `mesh`, of element size `size` (m), its nodes moving at `velocity`
+  // (at each node's position) with
   // specific internal energy `e0`.
-  void addBody(const FeMesh<Dim>& mesh, int body, int material, const V& velocity, double e0,
-               double size);
+  void addBody(const FeMesh<Dim>& mesh, int body, int material, const VelocityField<Dim>& velocity,
+               double e0, double size);
   // Holds the normal velocity (or, `fixed`, every component) of the nodes within 1e-6 of the
   // element size of the plane x_axis = position.
   void addPlane(int axis, double position, bool fixed);

@@ -20,6 +20,7 @@ struct SphereSpec {
 struct CylinderSpec {
   Vec3 base = Vec3::Zero(), axis = Vec3::UnitZ();
   double radius = 0, length = 0;
+  double innerRadius = 0;  // > 0: a tube (3D)
 };
 using ShapeSpec = std::variant<BoxSpec, SphereSpec, CylinderSpec>;
 
@@ -31,7 +32,8 @@ Shape<Dim> toShape(const ShapeSpec& spec) {
   if (const auto* s = std::get_if<SphereSpec>(&spec))
     return Sphere<Dim>{s->center.head<Dim>(), s->radius, s->innerRadius};
   const auto& c = std::get<CylinderSpec>(spec);
-  return Cylinder<Dim>{c.base.head<Dim>(), c.axis.head<Dim>().normalized(), c.radius, c.length};
+  return Cylinder<Dim>{c.base.head<Dim>(), c.axis.head<Dim>().normalized(), c.radius, c.length,
+                       c.innerRadius};
 }
 
 }  // namespace shatter

@@ -14,6 +14,7 @@
 #include "core/types.hpp"
 #include "geometry/kernel.hpp"
 #include "geometry/shape_specs.hpp"
+#include "geometry/velocity_field.hpp"
 #include "material/initial_state.hpp"
 #include "material/material.hpp"
 #include "mesh/mesh_spec.hpp"
@@ -27,8 +28,9 @@ struct BodyConfig {
   ShapeSpec shape;
   double resolution = 0;  // particle spacing, m
   Vec3 velocity = Vec3::Zero();
-  double internalEnergy = 0;  // initial specific internal energy, J/kg
-  MeshSpec mesh;              // a meshed body's mesh (`mesh:`); resolution is its element size
+  RadialVelocitySpec radialVelocity;  // `radial_velocity:`, added to `velocity`
+  double internalEnergy = 0;          // initial specific internal energy, J/kg
+  MeshSpec mesh;  // a meshed body's mesh (`mesh:`); resolution is its element size
   // What the body's solver read of its own keys (the FDEM solver: its pre-existing cracks).
   std::any extra;
   SourceLocation where;

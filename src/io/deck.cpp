@@ -55,7 +55,7 @@ ShapeSpec readShape(const YamlReader& r, const YAML::Node& body, int dimension,
     shape = s, ++found;
   }
   if (const auto n = body["cylinder"]) {
-    r.allowKeys(n, {"base", "axis", "radius", "length"}, "cylinder");
+    r.allowKeys(n, {"base", "axis", "radius", "length", "inner_radius"}, "cylinder");
     CylinderSpec c;
     c.base = r.vector(r.require(n, "base", "cylinder"), dimension, dim::length, "cylinder base");
     c.axis = r.vector(r.require(n, "axis", "cylinder"), dimension, dim::none, "cylinder axis");
@@ -65,11 +65,44 @@ ShapeSpec readShape(const YamlReader& r, const YAML::Node& body, int dimension,
         r.quantity(r.require(n, "radius", "cylinder"), dim::length, "radius", Range::positive());
     c.length =
         r.quantity(r.require(n, "length", "cylinder"), dim::length, "length", Range::positive());
+    c.innerRadius =
+        r.quantity(n, "inner_radius", dim::length, Range{0.0, c.radius, false, true}, 0.0);
+    if (c.innerRadius > 0 && dimension < 3)
+      r.fail(n["inner_radius"],
+             "a tube (cylinder with inner_radius) needs dimension: 3; in 2D a cylinder is its "
+             "axial section, a rectangle, so a tube's section is two boxes (axisymmetric: one "
+             "box from the inner to the outer radius) and a ring is a sphere with inner_radius");
     shape = c, ++found;
   }
   if (found != 1)
     r.fail(body, "body '" + name + "' needs exactly one shape: box, sphere or cylinder");
   return shape;
+}
+
+// `radial_velocity: {speed, center, axis}`: outward from the centre (2D), from the axis through
+// it (3D; z by default), along r (axisymmetric, which takes neither). Added to `velocity`.
+void readRadialVelocity(const YamlReader& r, const YAML::Node& n, const Config& cfg,
+                        BodyConfig& b) {
+  const int D = cfg.dimension;
+  if (cfg.axisymmetric)
+    r.allowKeys(n, {"speed"}, "radial_velocity (axisymmetric: along r)");
+  else if (D == 3)
+    r.allowKeys(n, {"speed", "center", "axis"}, "radial_velocity");
+  else
+    r.allowKeys(n, {"speed", "center"}, "radial_velocity");
+  RadialVelocitySpec& s = b.radialVelocity;
+  s.speed = r.quantity(r.require(n, "speed", "radial_velocity"), dim::velocity, "speed",
+                       Range{-kMaxSpeed, kMaxSpeed});
+  if (n["center"]) s.center = r.vector(n["center"], D, dim::length, "radial_velocity center");
+  if (n["axis"]) {
+    s.axis = r.vector(n["axis"], D, dim::none, "radial_velocity axis");
+    if (!(s.axis.norm() > 0)) r.fail(n["axis"], "the axis of a radial velocity must be non-zero");
+    s.axis.normalize();
+  }
+  if (!(b.velocity.stableNorm() + std::abs(s.speed) <= kMaxSpeed))
+    r.fail(n, "body '" + b.name + "' moves at up to " +
+                  formatNumber(b.velocity.stableNorm() + std::abs(s.speed)) +
+                  " m/s; the allowed range is up to " + formatNumber(kMaxSpeed) + " m/s");
 }
 
 // An axisymmetric body lies at r = x >= 0: a box may not start at negative r, a sphere or
@@ -144,8 +177,9 @@ void readBodies(const YamlReader& r, const YAML::Node& root, const std::string& 
   const auto folders = presetFolders(path);
   std::map<std::string, int> materialIndex;
   const std::vector<std::string> extraKeys = solverBodyKeys();
-  std::vector<const char*> bodyKeys{"material", "solver",   "resolution", "box",
-                                    "sphere",   "cylinder", "velocity",   "internal_energy"};
+  std::vector<const char*> bodyKeys{"material", "solver",          "resolution",
+                                    "box",      "sphere",          "cylinder",
+                                    "velocity", "internal_energy", "radial_velocity"};
   for (const auto& k : extraKeys) bodyKeys.push_back(k.c_str());
   for (const auto& kv : bodies) {
     BodyConfig b;
@@ -192,6 +226,7 @@ void readBodies(const YamlReader& r, const YAML::Node& root, const std::string& 
                "body '" + b.name + "' moves at " + formatNumber(b.velocity.stableNorm()) +
                    " m/s; the allowed range is up to " + formatNumber(kMaxSpeed) + " m/s");
     }
+    if (const YAML::Node rv = n["radial_velocity"]) readRadialVelocity(r, rv, cfg, b);
     b.internalEnergy =
         r.quantity(n, "internal_energy", dim::specific_energy, Range::nonNegative(), 0.0);
     for (const auto& key : extraKeys) {

@@ -48,6 +48,8 @@ std::pair<double, std::string> thinnest(const ShapeSpec& shape, int dim) {
     return {s->innerRadius > 0 ? s->radius - s->innerRadius : 2 * s->radius,
             s->innerRadius > 0 ? "in its wall" : "across"};
   const auto& c = std::get<CylinderSpec>(shape);
+  const double wall = c.radius - c.innerRadius;
+  if (c.innerRadius > 0 && wall < c.length) return {wall, "in its wall"};
   return dim == 1 || c.length < 2 * c.radius ? std::pair{c.length, std::string("along its axis")}
                                              : std::pair{2 * c.radius, std::string("across")};
 }
@@ -69,7 +71,7 @@ double measure(const ShapeSpec& shape, int dim) {
   const auto& c = std::get<CylinderSpec>(shape);
   return dim == 1   ? c.length
          : dim == 2 ? 2 * c.radius * c.length
-                    : pi * c.radius * c.radius * c.length;
+                    : pi * (c.radius * c.radius - c.innerRadius * c.innerRadius) * c.length;
 }
 
 std::string axisName(int d) {

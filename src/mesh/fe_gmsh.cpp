@@ -75,6 +75,22 @@ HexMesh tetMesh(const ShapeSpec& shape, double size, const std::vector<ClipPlane
     lo = c.base.cwiseMin(c.base + a).array() - c.radius;
     hi = c.base.cwiseMax(c.base + a).array() + c.radius;
   }
+  // A hollow sphere or a tube: the solid less its inner one.
+  int inner = 0;
+  if (const auto* s = std::get_if<SphereSpec>(&shape); s && s->innerRadius > 0)
+    inner =
+        gmsh::model::occ::addSphere(s->center.x(), s->center.y(), s->center.z(), s->innerRadius);
+  if (const auto* c = std::get_if<CylinderSpec>(&shape); c && c->innerRadius > 0) {
+    const Vec3 a = c->axis.normalized() * c->length;
+    inner = gmsh::model::occ::addCylinder(c->base.x(), c->base.y(), c->base.z(), a.x(), a.y(),
+                                          a.z(), c->innerRadius);
+  }
+  if (inner > 0) {
+    std::vector<std::pair<int, int>> out;
+    std::vector<std::vector<std::pair<int, int>>> map;
+    gmsh::model::occ::cut({{3, tag}}, {{3, inner}}, out, map);
+    tag = out.front().second;
+  }
   // Each plane keeps the half-space on its material side: the shape intersected with a box
   // reaching well beyond the shape on that side.
   const double margin = (hi - lo).maxCoeff() + size;

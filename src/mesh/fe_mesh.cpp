@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <type_traits>
 
@@ -61,6 +62,28 @@ std::vector<Eigen::Vector2d> oGridSection(double radius, int n) {
   return section;
 }
 
+// Unit directions at n angles 2 pi j / n about a circle (n a multiple of 4), counter-clockwise
+// from (1, 0); each quadrant is the first turned by exact quarter turns, so the directions on
+// the axes are exact and the planes through the centre normal to the axes are grid planes.
+std::vector<Eigen::Vector2d> ringDirections(int n) {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(static_cast<std::size_t>(n));
+  const int quarter = n / 4;
+  for (int q = 0; q < 4; ++q)
+    for (int j = 0; j < quarter; ++j) {
+      const double phi = 2.0 * std::numbers::pi * j / n, c = std::cos(phi), s = std::sin(phi);
+      const Eigen::Vector2d d[4] = {{c, s}, {-s, c}, {-c, -s}, {s, -c}};
+      out.push_back(d[q]);
+    }
+  return out;
+}
+
+// Elements around a ring of mean radius `mean`: a multiple of 4 near 2 pi mean / size.
+int ringDivisions(double mean, double size) {
+  return 4 * std::max(
+                 1, static_cast<int>(std::ceil(2.0 * std::numbers::pi * mean / (4 * size) - 1e-9)));
+}
+
 }  // namespace
 
 HexMesh boxMesh(const Vec3& lo, const Vec3& hi, double size) {
@@ -104,6 +127,36 @@ HexMesh cylinderMesh(const Vec3& base, const Vec3& axis, double radius, double l
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) mesh.elements.push_back(hexOf(i, j, k, n, n, index));
+  return mesh;
+}
+
+HexMesh tubeMesh(const Vec3& base, const Vec3& axis, double innerRadius, double radius,
+                 double length, double size) {
+  const Vec3 e3 = axis.normalized();
+  int ref = 0;  // e1 as in cylinderMesh
+  for (int d = 1; d < 3; ++d)
+    if (std::abs(e3[d]) < std::abs(e3[ref])) ref = d;
+  Vec3 e1 = Vec3::Unit(ref) - e3[ref] * e3;
+  e1.normalize();
+  const Vec3 e2 = e3.cross(e1);
+  const int nr = divisions(radius - innerRadius, size), nz = divisions(length, size);
+  const int nt = ringDivisions(0.5 * (radius + innerRadius), size);
+  const std::vector<Eigen::Vector2d> dirs = ringDirections(nt);
+  HexMesh mesh;
+  mesh.nodes.reserve(static_cast<std::size_t>(nr + 1) * nt * (nz + 1));
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j < nt; ++j)
+      for (int i = 0; i <= nr; ++i) {
+        const double r = innerRadius + (radius - innerRadius) * i / nr;
+        mesh.nodes.push_back(base + r * (dirs[j].x() * e1 + dirs[j].y() * e2) +
+                             (length * k / nz) * e3);
+      }
+  // i along r, j counter-clockwise about e3, k along e3: a right-handed (xi, eta, zeta).
+  auto index = [&](int i, int j, int k) { return i + (nr + 1) * (j % nt + nt * k); };
+  mesh.elements.reserve(static_cast<std::size_t>(nr) * nt * nz);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < nt; ++j)
+      for (int i = 0; i < nr; ++i) mesh.elements.push_back(hexOf(i, j, k, nr, nt, index));
   return mesh;
 }
 
@@ -168,6 +221,23 @@ QuadMesh discMesh(const Vec2& center, double radius, double size) {
       const int a = i + (n + 1) * j;
       m.elements.push_back({a, a + 1, a + n + 2, a + n + 1});
     }
+  return m;
+}
+
+QuadMesh annulusMesh(const Vec2& center, double innerRadius, double radius, double size) {
+  const int nr = divisions(radius - innerRadius, size);
+  const int nt = ringDivisions(0.5 * (radius + innerRadius), size);
+  const std::vector<Eigen::Vector2d> dirs = ringDirections(nt);
+  QuadMesh m;
+  m.nodes.reserve(static_cast<std::size_t>(nr + 1) * nt);
+  for (int j = 0; j < nt; ++j)
+    for (int i = 0; i <= nr; ++i)
+      m.nodes.push_back(center + (innerRadius + (radius - innerRadius) * i / nr) * dirs[j]);
+  auto index = [&](int i, int j) { return i + (nr + 1) * (j % nt); };
+  m.elements.reserve(static_cast<std::size_t>(nr) * nt);
+  for (int j = 0; j < nt; ++j)
+    for (int i = 0; i < nr; ++i)  // i along r, j counter-clockwise: positive area
+      m.elements.push_back({index(i, j), index(i + 1, j), index(i + 1, j + 1), index(i, j + 1)});
   return m;
 }
 

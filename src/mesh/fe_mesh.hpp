@@ -5,7 +5,7 @@
 // (an inner cube blended out to the sphere). Nodes of a hexahedron follow VTK's order (type 12):
 // 0-3 counter-clockwise on the face zeta = -1 seen from +zeta, 4-7 above them. Quadrilaterals (2D,
 // VTK type 9, counter-clockwise): structured rectangles (boxes, and cylinders, which are rectangles
-// in 2D) and discs as the same O-grid.
+// in 2D) and discs as the same O-grid. Tubes and rings: structured in (r, theta, z).
 #pragma once
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -49,6 +49,13 @@ HexMesh boxMesh(const Vec3& lo, const Vec3& hi, double size);
 // cross-section include the two planes through the axis normal to the global axes, so a
 // symmetry plane through the axis cuts along element faces.
 HexMesh cylinderMesh(const Vec3& base, const Vec3& axis, double radius, double length, double size);
+// A tube from `base` along unit `axis` between `innerRadius` and `radius`: ceil(wall / size)
+// elements through the wall, ceil(length / size) along, and around it the multiple of 4 nearest
+// above 2 pi r_mean / size, the first row of elements starting on the plane of the axis and
+// cylinderMesh's e1 (so a symmetry plane through the axis normal to a global axis cuts along
+// element faces).
+HexMesh tubeMesh(const Vec3& base, const Vec3& axis, double innerRadius, double radius,
+                 double length, double size);
 // A sphere of `radius` about `center`: 2m x 2m x 2m elements (m = ceil(radius / size)), an inner
 // cube blended out to the sphere along the rays from the centre (no element degenerates at the
 // centre or the surface); the three planes through the centre normal to the axes are grid
@@ -62,6 +69,9 @@ QuadMesh stripMesh(const Vec2& base, const Vec2& axis, double halfWidth, double 
                    double size);
 // A disc of `radius` about `center`: the O-grid of cylinderMesh's cross-section, 2m x 2m elements.
 QuadMesh discMesh(const Vec2& center, double radius, double size);
+// A ring between `innerRadius` and `radius` about `center`: tubeMesh's cross-section (its grid
+// lines include the two axes through the centre).
+QuadMesh annulusMesh(const Vec2& center, double innerRadius, double radius, double size);
 // Keeps the elements whose centroid lies on side `side` (+1 above, -1 below) of the plane
 // x_axis = position, and drops the nodes no element uses; throws InputError naming `what` when
 // a kept element reaches across the plane (the plane cuts elements instead of running along

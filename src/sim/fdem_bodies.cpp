@@ -36,7 +36,8 @@ std::unique_ptr<Solver> buildSolver(const Config& cfg, const std::vector<int>& b
     }
     checkMesh(mesh, b.mesh.kind == MeshKind::File, "body '" + b.name + "'", b.where);
     localityOrder(mesh, b.resolution);
-    solver->addBody(mesh, bi, b.material, b.velocity.head<2>(), b.internalEnergy, b.resolution);
+    solver->addBody(mesh, bi, b.material, VelocityField<2>(b.velocity, b.radialVelocity, false),
+                    b.internalEnergy, b.resolution);
   }
   auto member = [&](int body) {
     return std::find(bodies.begin(), bodies.end(), body) != bodies.end();

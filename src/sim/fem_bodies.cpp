@@ -64,21 +64,27 @@ FeMesh<Dim> meshBody(const Config& cfg, const BodyConfig& b) {
     else
       mesh = rectangleMesh(head2(box->lo), head2(box->hi), b.resolution);
   } else if (const auto* cyl = std::get_if<CylinderSpec>(&b.shape)) {
-    if constexpr (Dim == 3)
-      mesh = cylinderMesh(cyl->base, cyl->axis, cyl->radius, cyl->length, b.resolution);
-    else
+    if constexpr (Dim == 3) {
+      mesh = cyl->innerRadius > 0
+                 ? tubeMesh(cyl->base, cyl->axis, cyl->innerRadius, cyl->radius, cyl->length,
+                            b.resolution)
+                 : cylinderMesh(cyl->base, cyl->axis, cyl->radius, cyl->length, b.resolution);
+    } else
       mesh = stripMesh(head2(cyl->base), head2(cyl->axis), cyl->radius, cyl->length, b.resolution);
   } else {
     const auto& sphere = std::get<SphereSpec>(b.shape);
-    if (sphere.innerRadius > 0)
-      throw InputError(what +
-                           ": an FEM body is a box, a cylinder or a solid sphere (hex8 or quad4 "
-                           "meshes); a hollow sphere or ring is not meshed yet",
-                       b.where);
-    if constexpr (Dim == 3)
+    if constexpr (Dim == 3) {
+      if (sphere.innerRadius > 0)
+        throw InputError(what +
+                             ": a hollow sphere is not meshed in hexahedra yet; mesh it as "
+                             "tetrahedra (mesh: {type: unstructured}) or from a file",
+                         b.where);
       mesh = sphereMesh(sphere.center, sphere.radius, b.resolution);
-    else
-      mesh = discMesh(head2(sphere.center), sphere.radius, b.resolution);
+    } else {
+      mesh = sphere.innerRadius > 0 ? annulusMesh(head2(sphere.center), sphere.innerRadius,
+                                                  sphere.radius, b.resolution)
+                                    : discMesh(head2(sphere.center), sphere.radius, b.resolution);
+    }
   }
   // Clip to the material side of each plane: the side holding most of the elements.
   for (const auto& bc : cfg.boundaries) {
@@ -136,8 +142,9 @@ std::unique_ptr<Solver<Dim>> buildSolver(const Config& cfg, const std::vector<in
   for (const int bi : bodies) {
     const BodyConfig& b = cfg.bodies[bi];
     const FeMesh<Dim> mesh = meshBody<Dim>(cfg, b);
-    solver->addBody(mesh, bi, b.material, b.velocity.template head<Dim>(), b.internalEnergy,
-                    b.resolution);
+    solver->addBody(mesh, bi, b.material,
+                    VelocityField<Dim>(b.velocity, b.radialVelocity, cfg.axisymmetric),
+                    b.internalEnergy, b.resolution);
     for (std::size_t k = 0; k < cfg.boundaries.size(); ++k)
       for (const auto& x : mesh.nodes)
         above[k] += x[cfg.boundaries[k].axis] > cfg.boundaries[k].position;

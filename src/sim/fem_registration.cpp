@@ -18,7 +18,7 @@ fem::Options readOptions(const YamlReader& r, const YAML::Node& n) {
   r.allowKeys(
       n,
       {"hourglass", "hourglass_coefficient", "bulk_viscosity_quadratic", "bulk_viscosity_linear",
-       "contact_penalty", "contact_friction", "self_contact", "cfl"},
+       "contact_penalty", "contact_friction", "contact_damping", "self_contact", "cfl"},
       "fem");
   if (const YAML::Node h = n["hourglass"]) {
     const std::string type = r.text(h, "hourglass");
@@ -41,6 +41,7 @@ fem::Options readOptions(const YamlReader& r, const YAML::Node& n) {
       r.quantity(n, "contact_penalty", dim::none, Range{0.01, 100.0}, o.contactPenalty);
   o.contactFriction =
       r.quantity(n, "contact_friction", dim::none, Range{0.0, 10.0}, o.contactFriction);
+  o.contactDamping = r.quantity(n, "contact_damping", dim::none, Range{0.0, 1.0}, o.contactDamping);
   if (const YAML::Node sc = n["self_contact"]) {
     const std::string type = r.text(sc, "self_contact");
     if (type == "eroding")
@@ -66,10 +67,12 @@ void readBody(const YamlReader& r, const YAML::Node& n, const Config& cfg, BodyC
     r.fail(sn,
            "solver fem runs in 2D (quad4, plane strain or axisymmetric) or 3D (hex8): the "
            "deck needs dimension: 2, axisymmetric or 3");
-  if (const auto* sphere = std::get_if<SphereSpec>(&b.shape); sphere && sphere->innerRadius > 0)
+  if (const auto* sphere = std::get_if<SphereSpec>(&b.shape); sphere && sphere->innerRadius > 0 &&
+                                                              cfg.dimension == 3 &&
+                                                              b.mesh.kind == MeshKind::Structured)
     r.fail(sn,
-           "an FEM body is a box, a cylinder or a solid sphere (hex8 or quad4 meshes); a "
-           "hollow sphere or ring is not meshed yet");
+           "a hollow sphere is not meshed in hexahedra yet; mesh it as tetrahedra (mesh: {type: "
+           "unstructured}) or from a file");
 }
 
 // Hexahedra (quadrilaterals in 2D): one per cube (square) of the element size; Gmsh's
@@ -114,7 +117,7 @@ void registerFem() {
   e.contact = ContactRole::Surfaces;
   e.surfaceContact = [](const Config& cfg) {
     const auto& o = cfg.options<fem::Options>(fem::kName);
-    return SurfaceContactParameters{o.contactPenalty, o.contactFriction, o.cfl};
+    return SurfaceContactParameters{o.contactPenalty, o.contactFriction, o.cfl, o.contactDamping};
   };
   e.releases = e.erodes = true;
   e.bonds = false;

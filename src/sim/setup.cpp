@@ -73,7 +73,7 @@ Simulation<Dim> buildSimulation(const Config& cfg) {
       }
       const SurfaceContactParameters c = surfaceSolver->surfaceContact(cfg);
       typename ParticleSurfaceContact<Dim>::Options o;
-      o.penalty = c.penalty, o.friction = c.friction;
+      o.penalty = c.penalty, o.friction = c.friction, o.damping = c.damping;
       o.cfl = c.cfl, o.axisymmetric = cfg.axisymmetric;
       sim.addContact(std::make_unique<ParticleSurfaceContact<Dim>>(
           particles, surfaces, std::move(youngs), std::move(density), o));

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "sim/sph_bodies.hpp"
 
+#include <any>
 #include <cmath>
 
+#include "core/units.hpp"
 #include "geometry/shape_specs.hpp"
 #include "material/initial_state.hpp"
 
@@ -14,6 +16,21 @@ sph::Solver<Dim> buildSolver(const Config& cfg) {
   for (std::size_t b = 0; b < all.size(); ++b) all[b] = static_cast<int>(b);
   return buildSolver<Dim>(cfg, all, 0);
 }
+
+namespace {
+
+// Whether the plane x_axis = position passes through a disc's centre or along a cylinder's axis.
+template <int Dim>
+bool throughCentre(const Shape<Dim>& shape, int axis, double position, double size) {
+  const double tol = 1e-9 * size;
+  if (const auto* s = std::get_if<Sphere<Dim>>(&shape))
+    return std::abs(s->center[axis] - position) < tol;
+  if (const auto* c = std::get_if<Cylinder<Dim>>(&shape))
+    return std::abs(c->axis[axis]) < 1e-12 && std::abs(c->base[axis] - position) < tol;
+  return false;
+}
+
+}  // namespace
 
 template <int Dim>
 sph::Solver<Dim> buildSolver(const Config& cfg, const std::vector<int>& bodies,
@@ -27,9 +44,14 @@ sph::Solver<Dim> buildSolver(const Config& cfg, const std::vector<int>& bodies,
   // coincide with them.
   std::vector<Lattice<Dim>> lattices;
   std::size_t total = 0;
+  auto polar = [&](int bi) {
+    const auto* kind = std::any_cast<LatticeKind>(&cfg.bodies[bi].extra);
+    return kind && *kind == LatticeKind::Polar;
+  };
   for (const int bi : bodies) {
     const auto& b = cfg.bodies[bi];
-    lattices.push_back(fillLattice<Dim>(toShape<Dim>(b.shape), b.resolution));
+    lattices.push_back(polar(bi) ? polarLattice<Dim>(toShape<Dim>(b.shape), b.resolution)
+                                 : fillLattice<Dim>(toShape<Dim>(b.shape), b.resolution));
     total += lattices.back().points.size();
   }
   std::vector<sph::MirrorPlane> planes;
@@ -59,8 +81,20 @@ sph::Solver<Dim> buildSolver(const Config& cfg, const std::vector<int>& bodies,
       if (lo[pl.axis] < pl.position && pl.position < hi[pl.axis]) {
         (pl.side > 0 ? lo : hi)[pl.axis] = pl.position;
         cut = true;
+        // A polar lattice is symmetric about the planes through its centre (or along its
+        // axis) normal to the global axes and has no point on them; a plane elsewhere would cut
+        // its rings.
+        const auto& body = cfg.bodies[bodies[k]];
+        if (polar(bodies[k]) && !throughCentre(shape, pl.axis, pl.position, body.resolution))
+          throw InputError("body '" + body.name + "': the plane " + "xyz"[pl.axis] + " = " +
+                               formatNumber(pl.position) +
+                               " m cuts its polar lattice away from its centre (axis); a polar "
+                               "body may be cut only by planes through its centre (along its "
+                               "axis)",
+                           body.where);
       }
-    if (cut) lattices[k] = fillLattice<Dim>(shape, cfg.bodies[bodies[k]].resolution, lo, hi);
+    if (cut && !polar(bodies[k]))
+      lattices[k] = fillLattice<Dim>(shape, cfg.bodies[bodies[k]].resolution, lo, hi);
   }
   auto onMaterialSide = [&](const Vec<Dim>& x, double spacing) {
     for (const auto& pl : planes)
@@ -76,6 +110,7 @@ sph::Solver<Dim> buildSolver(const Config& cfg, const std::vector<int>& bodies,
     const auto& b = cfg.bodies[bi];
     const Material& mat = cfg.materials[b.material];
     const auto& lattice = lattices[k];
+    const VelocityField<Dim> velocity(b.velocity, b.radialVelocity, cfg.axisymmetric);
     std::size_t kept = 0;
     for (const auto& x : lattice.points) kept += onMaterialSide(x, lattice.spacing);
     if (kept == 0)
@@ -83,7 +118,8 @@ sph::Solver<Dim> buildSolver(const Config& cfg, const std::vector<int>& bodies,
           "body '" + b.name + "' holds no particle at resolution " + std::to_string(b.resolution) +
               " m" + (lattice.points.empty() ? "" : " on the material side of the boundaries"),
           b.where);
-    for (const auto& x : lattice.points) {
+    for (std::size_t j = 0; j < lattice.points.size(); ++j) {
+      const Vec<Dim>& x = lattice.points[j];
       if (!onMaterialSide(x, lattice.spacing)) continue;
       PointOrigin origin;
       origin.x.head<Dim>() = x;
@@ -91,8 +127,9 @@ sph::Solver<Dim> buildSolver(const Config& cfg, const std::vector<int>& bodies,
       origin.key = static_cast<std::uint64_t>(nextId);
       const PointState s = initialPointState(mat, b.internalEnergy, origin, burns);
       // Axisymmetric: mass per radian, rho0 r dA (the lattice cell is an area in (r, z)).
-      const double mass = mat.rho0 * lattice.cellVolume * (cfg.axisymmetric ? x[0] : 1.0);
-      p.addReal(x, b.velocity.head<Dim>(), mass, mat.rho0, options.hFactor * lattice.spacing,
+      const double cell = lattice.volumes.empty() ? lattice.cellVolume : lattice.volumes[j];
+      const double mass = mat.rho0 * cell * (cfg.axisymmetric ? x[0] : 1.0);
+      p.addReal(x, velocity.at(x), mass, mat.rho0, options.hFactor * lattice.spacing,
                 lattice.spacing, s, b.material, static_cast<int>(bi), nextId++);
     }
   }

@@ -133,6 +133,27 @@ void checkTotalLagrangian(const Config& cfg) {
     }
 }
 
+// `lattice: cubic | polar` (geometry/shapes.hpp), kept as the body's `extra` (LatticeKind). A
+// polar lattice fills a disc or ring in plane strain, or a cylinder or tube in 3D.
+void readBody(const YamlReader& r, const YAML::Node& n, const Config& cfg, BodyConfig& b) {
+  LatticeKind kind = LatticeKind::Cubic;
+  if (const YAML::Node l = n["lattice"]) {
+    const std::string t = r.text(l, "lattice");
+    if (t == "polar")
+      kind = LatticeKind::Polar;
+    else if (t != "cubic")
+      r.fail(l, "unknown lattice '" + t + "' (known: cubic, polar)");
+    const bool disc =
+        cfg.dimension == 2 && !cfg.axisymmetric && std::holds_alternative<SphereSpec>(b.shape);
+    const bool cylinder = cfg.dimension == 3 && std::holds_alternative<CylinderSpec>(b.shape);
+    if (kind == LatticeKind::Polar && !disc && !cylinder)
+      r.fail(l,
+             "a polar lattice fills a sphere (disc or ring) in plane strain or a cylinder (solid "
+             "or tube) in 3D");
+  }
+  b.extra = kind;
+}
+
 // Points that other solvers release move as updated-Lagrangian particles.
 void checkDeck(const Config& cfg) {
   const auto& o = cfg.options<sph::Options>(sph::kName);
@@ -170,6 +191,8 @@ void registerSph() {
   };
   e.checkDeck = checkDeck;
   e.estimate = [](const BodyConfig&, int, double cells) { return BodyEstimate{cells, 0}; };
+  e.bodyKeys = {"lattice"};
+  e.readBody = readBody;
   e.contact = ContactRole::Particles;
   e.adopts = true;
   e.byDefault = true;

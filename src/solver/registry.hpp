@@ -45,6 +45,7 @@ enum class ContactRole { None, Particles, Surfaces };
 // The parameters of the particle-surface contact that a surface solver's options set.
 struct SurfaceContactParameters {
   double penalty = 0, friction = 0, cfl = 0;
+  double damping = 0;  // of critical (solver/friction.hpp)
 };
 
 // What a run's particles and nodes may count on, by body: how many points and elements a body

@@ -1,4 +1,4 @@
-# expect: 7:13 a hollow sphere or ring is not meshed yet
+# expect: 7:13 a hollow sphere is not meshed in hexahedra yet
 problem: bad-fem-sphere
 dimension: 3
 end_time: 1 us
