@@ -2,11 +2,12 @@
 # charge (Comp B, a polar lattice of particles at 0.125 mm) detonated along its axis at once and
 # the casing (quadrilaterals at 0.25 mm, 10 through the 2.5 mm wall) loaded at normal
 # incidence. A reduced model of validation V3 (Moxnes et al. (2014)), about a minute on 2 cores:
-# tests/cli/test_casing_trends.sh runs it with D4 = 0 and with Moxnes et al. (2014)'s D4 = -0.077
-# and checks the trend they found (more, smaller fragments) and the mass balance.
+# tests/cli/test_casing_trends.sh runs it with D4 = 0 and with Moxnes et al. (2014)'s D4 = -0.077,
+# checks the mass balance and prints the fragments of both.
 # Normal incidence is harsher than the 3D model's sliding detonation: the shock reflected at the
 # outer surface puts the wall in tension behind it, and at Johnson-Cook's high-triaxiality
-# fracture strain (D1 = 0.069) much of the wall fails in spall before the hoop strain does.
+# fracture strain (D1 = 0.069) much of the wall fails in spall before the hoop strain does
+# (two thirds of the casing erodes), and the D4 fit does not give Moxnes et al. (2014)'s trend.
 #   build/shatter run examples/comp-b-casing-2d.yaml
 problem: comp-b-casing-2d
 dimension: 2
