@@ -1,7 +1,7 @@
 # The casing of comp-b-casing-3d.yaml in plane strain: a cross-section of a long tube, the
 # charge (Comp B, a polar lattice of particles at 0.125 mm) detonated along its axis at once and
 # the casing (quadrilaterals at 0.25 mm, 10 through the 2.5 mm wall) loaded at normal
-# incidence. A reduced model of validation V3 (Moxnes et al. (2014)), about a minute on 2 cores:
+# incidence. A reduced model of validation V3 (Moxnes et al. (2014)), a few minutes on 2 cores:
 # tests/cli/test_casing_trends.sh runs it with D4 = 0 and with Moxnes et al. (2014)'s D4 = -0.077,
 # checks the mass balance and prints the fragments of both.
 # Normal incidence is harsher than the 3D model's sliding detonation: the shock reflected at the
