@@ -16,7 +16,7 @@
 # rho0 D^2 / 4, is a third of that at the CJ state, and the CJ pressure would push particles at
 # penalty 1 through the wall) with 0.7 of critical damping (README, particle-surface contact).
 #   build/shatter run examples/comp-b-casing-3d.yaml
-# About 15 minutes on 2 cores. Fragments are identified at every frame; the fragment table,
+# About 19 minutes on 2 cores. Fragments are identified at every frame; the fragment table,
 # N(m) with its Mott fit and the mass balance are in the run folder (fragments/, summary.json).
 problem: comp-b-casing-3d
 dimension: 3
